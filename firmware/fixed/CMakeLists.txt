@@ -1,0 +1,34 @@
+# Fixed-point (Q-format) control laws: integer arithmetic only, no floating point in any object
+# file of vsv_law_q (checked by tests/fixed, test fixed_no_float). See docs/fixed-point.md.
+include(CheckCCompilerFlag)
+
+set(VSV_LAW_Q_SOURCES vsv_q.c)
+foreach(src vsv_hti_q.c vsv_smc_q.c vsv_ref_q.c vsv_vel_est_q.c vsv_rc_q.c vsv_controller_q.c)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
+    list(APPEND VSV_LAW_Q_SOURCES ${src})
+  endif()
+endforeach()
+
+add_library(vsv_law_q STATIC ${VSV_LAW_Q_SOURCES})
+target_link_libraries(vsv_law_q PUBLIC vsv_fw_headers)
+vsv_firmware_flags(vsv_law_q)
+# Belt and braces: where the compiler supports it, forbid the floating-point/vector register
+# file outright, so any float that slipped into this library fails to compile (x86-64 and
+# AArch64 GCC/Clang; Arm GCC >= 9). -Wfloat-equal/-Wdouble-promotion catch the rest.
+check_c_compiler_flag(-mgeneral-regs-only VSV_HAVE_MGENERAL_REGS_ONLY)
+if(VSV_HAVE_MGENERAL_REGS_ONLY)
+  target_compile_options(vsv_law_q PRIVATE -mgeneral-regs-only)
+endif()
+target_compile_options(vsv_law_q PRIVATE -Wfloat-equal)
+set(VSV_LAW_Q_GENERAL_REGS_ONLY ${VSV_HAVE_MGENERAL_REGS_ONLY} CACHE INTERNAL "")
+
+# Host-side converter: float configuration (vsv_controller_config_t) -> integer configuration.
+# It uses float by design, so it is a separate library, never linked into an MCU image.
+if(NOT CMAKE_CROSSCOMPILING AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vsv_q_convert.c")
+  add_library(vsv_law_q_convert STATIC vsv_q_convert.c)
+  target_link_libraries(vsv_law_q_convert PUBLIC vsv_law_q)
+  if(TARGET vsv_law)
+    target_link_libraries(vsv_law_q_convert PUBLIC vsv_law)
+  endif()
+  vsv_firmware_flags(vsv_law_q_convert)
+endif()

@@ -1,0 +1,191 @@
+/**
+ * @file vsv_q.h
+ * @brief Fixed-point primitives of the fixed-point (Q-format) controller family.
+ *
+ * Every fixed-point value of the firmware is an `int32_t` word whose meaning is given by its
+ * Q-format Qm.n: value = raw * 2^-n, m integer bits + n fraction bits + 1 sign bit = 32.
+ * The Q-format of every signal is fixed, once, in vsv_q_scaling.h; the primitives below are
+ * format-agnostic and take the re-scaling shift as an argument.
+ *
+ * Scaling and overflow behaviour (CMSIS-DSP style), common to all functions here:
+ *  - SATURATING, never wrapping: a result outside [INT32_MIN, INT32_MAX] is clipped to the
+ *    nearest end. No function here has undefined behaviour for any input (no signed overflow,
+ *    no left shift of a negative value, no division by zero).
+ *  - Rounding: "round half up" (add 2^(s-1), then arithmetic shift right by s), i.e.
+ *    round-to-nearest with ties towards +inf. Error <= 0.5 LSB of the output per rounding.
+ *  - Intermediates: products are formed exactly in 64 bits (31+31 = 62 magnitude bits; guard
+ *    bits: 1 for the rounding constant). On a Cortex-M0+ (no 32x32->64 multiply instruction)
+ *    each 64-bit product is a libgcc call (__aeabi_lmul, ~10-20 instructions) and each
+ *    variable 64-bit shift another (__aeabi_lasr); vsv_q_mul16() is the cheap 16x16->32 path
+ *    (one MULS) for signals that need only 15 bits. Division is a 64-bit division
+ *    (__aeabi_ldivmod, ~100+ cycles on M0+): keep it out of the per-tick path.
+ *  - Right shifts of negative values: GCC and Clang define `>>` on signed integers as an
+ *    arithmetic shift (C99 6.5.7 leaves it implementation-defined); the code relies on that,
+ *    and vsv_q.c checks it at compile time.
+ *  - No floating point: these functions compile to integer instructions only (checked by the
+ *    test fixed_no_float, see docs/fixed-point.md).
+ *
+ * Thread safety: all functions are pure (no state). Complexity: O(1), bounded.
+ * Precision of every primitive against double over its whole input range is the table
+ * tests/fixed/q_precision_expected.csv (produced by tools/q_precision.c).
+ */
+#ifndef VSV_Q_H
+#define VSV_Q_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define VSV_Q_MAX INT32_MAX
+#define VSV_Q_MIN INT32_MIN
+
+/**
+ * Saturate a 64-bit value to 32 bits.
+ * Format: unchanged (same Q-format in and out). Saturates: yes, to [INT32_MIN, INT32_MAX].
+ */
+static inline int32_t vsv_q_sat64(int64_t x) {
+  if (x > (int64_t)INT32_MAX) return INT32_MAX;
+  if (x < (int64_t)INT32_MIN) return INT32_MIN;
+  return (int32_t)x;
+}
+
+/** Saturating addition a + b. Formats: a, b and the result share one Q-format.
+ *  Exact when no saturation. Saturates: yes. */
+static inline int32_t vsv_q_add(int32_t a, int32_t b) {
+  return vsv_q_sat64((int64_t)a + (int64_t)b);
+}
+
+/** Saturating subtraction a - b. Formats: a, b and the result share one Q-format.
+ *  Exact when no saturation. Saturates: yes. */
+static inline int32_t vsv_q_sub(int32_t a, int32_t b) {
+  return vsv_q_sat64((int64_t)a - (int64_t)b);
+}
+
+/** Saturating negation: -INT32_MIN gives INT32_MAX. Format unchanged. */
+static inline int32_t vsv_q_neg(int32_t a) {
+  return (a == INT32_MIN) ? INT32_MAX : -a;
+}
+
+/** Saturating absolute value: |INT32_MIN| gives INT32_MAX. Format unchanged. */
+static inline int32_t vsv_q_abs(int32_t a) {
+  if (a == INT32_MIN) return INT32_MAX;
+  return (a < 0) ? -a : a;
+}
+
+/** Clamp x to [lo, hi] (requires lo <= hi; if not, returns lo). Format unchanged. */
+static inline int32_t vsv_q_clamp(int32_t x, int32_t lo, int32_t hi) {
+  if (x > hi) x = hi;
+  if (x < lo) x = lo;
+  return x;
+}
+
+/** Sign: +1, 0 or -1 as a plain integer (not a Q value). */
+static inline int32_t vsv_q_sign(int32_t x) {
+  return (x > 0) - (x < 0);
+}
+
+/**
+ * Saturating left shift x * 2^n (Q-format change Qm.f -> Qm.(f+n) without losing range
+ * information: a result that does not fit is clipped). n in [0, 31]; n > 31 is treated as 31.
+ * Exact when no saturation. Saturates: yes. (Implemented as a multiplication: a left shift
+ * of a negative value is undefined in C99.)
+ */
+static inline int32_t vsv_q_shl(int32_t x, uint32_t n) {
+  if (n > 31u) n = 31u;
+  return vsv_q_sat64((int64_t)x * ((int64_t)1 << n));
+}
+
+/**
+ * Rounding arithmetic right shift round(x / 2^n), ties towards +inf. n in [0, 32];
+ * n > 32 is treated as 32 (the result is then 0 for every x, as round(x/2^32) is for
+ * |x| < 2^31). Error <= 0.5 LSB of the output. Cannot overflow (the rounding constant is added
+ * in 64 bits). Saturates: not needed (|result| <= |x|, result of INT32_MIN >> 0 is exact).
+ */
+static inline int32_t vsv_q_shr(int32_t x, uint32_t n) {
+  if (n == 0u) return x;
+  if (n > 32u) n = 32u;
+  return (int32_t)(((int64_t)x + ((int64_t)1 << (n - 1u))) >> n);
+}
+
+/**
+ * Rounding multiplication with re-scaling: round(a * b / 2^shift), saturated.
+ * Formats: a in Qa, b in Qb, result in Q(a_frac + b_frac - shift): the caller chooses
+ * `shift` from the scaling table. shift in [0, 62] (shift > 62 is treated as 62).
+ * Intermediate: exact 64-bit product (|a*b| <= 2^62), 1 guard bit for the rounding constant.
+ * Rounding: half up, error <= 0.5 LSB of the output. Saturates: yes (e.g. Q31 (-1)*(-1)).
+ */
+static inline int32_t vsv_q_mul(int32_t a, int32_t b, uint32_t shift) {
+  int64_t p = (int64_t)a * (int64_t)b;
+  if (shift == 0u) return vsv_q_sat64(p);
+  if (shift > 62u) shift = 62u;
+  p += (int64_t)1 << (shift - 1u);
+  return vsv_q_sat64(p >> shift);
+}
+
+/** Q31 x Q31 -> Q31 rounding, saturating multiplication (vsv_q_mul(a, b, 31)); the only
+ *  saturating case is (-1) * (-1) -> INT32_MAX. Error <= 0.5 LSB (2^-32). */
+static inline int32_t vsv_q31_mul(int32_t a, int32_t b) {
+  return vsv_q_mul(a, b, 31u);
+}
+
+/**
+ * 16 x 16 -> 32 rounding multiplication, the cheap path on Cortex-M0+ (one MULS, no libgcc
+ * call): round(a * b / 2^shift). Formats: a in Qa (15 significant bits), b in Qb, result in
+ * Q(a_frac + b_frac - shift). shift in [0, 31]. The product |a*b| <= 2^30 fits in 32 bits;
+ * guard bits: 1. Saturates: cannot overflow (|result| <= 2^30).
+ */
+static inline int32_t vsv_q_mul16(int16_t a, int16_t b, uint32_t shift) {
+  int32_t p = (int32_t)a * (int32_t)b;
+  if (shift == 0u) return p;
+  if (shift > 31u) shift = 31u;
+  return (int32_t)(((int64_t)p + ((int64_t)1 << (shift - 1u))) >> shift);
+}
+
+/**
+ * A gain (configuration constant) as mantissa and shift: value = k * 2^-shift in the units of
+ * (output signal) / (input signal) when applied with vsv_q_gain_apply(). The shift folds the
+ * input and output Q-formats in: applying it maps a signal in Q(f_in) to a signal in
+ * Q(f_out) with raw_out = round(raw_in * k / 2^shift). The host converter
+ * (vsv_q_gain_from_float, vsv_q_convert.h) chooses shift once per configuration so that
+ * |k| uses 30..31 bits (maximum precision); on the target the shift is a constant of the
+ * configuration, never adapted at run time.
+ */
+typedef struct {
+  int32_t k;      /**< mantissa */
+  uint8_t shift;  /**< 0..62 */
+} vsv_q_gain_t;
+
+/** y = round(x * g.k / 2^g.shift), saturated (vsv_q_mul). Error <= 0.5 LSB of the output plus
+ *  the gain's own representation error (relative <= 2^-30 for a normalised mantissa). */
+static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
+  return vsv_q_mul(x, g.k, g.shift);
+}
+
+/**
+ * Rounding, saturating division round(num * 2^shift / den).
+ * Formats: num in Qn, den in Qd, result in Q(n_frac - d_frac + shift). shift in [0, 31]
+ * (larger is treated as 31). Intermediate: 64-bit dividend (|num * 2^shift| <= 2^62), unsigned
+ * 64-bit division of the magnitudes, rounding half away from zero (error <= 0.5 LSB).
+ * Saturates: yes. den == 0: returns INT32_MAX for num > 0, INT32_MIN for num < 0, 0 for 0
+ * (the caller that can meet den == 0 must treat that case as a fault itself).
+ * Cost: one 64-bit division (expensive on M0+, not used in the per-tick path).
+ */
+int32_t vsv_q_div(int32_t num, int32_t den, uint32_t shift);
+
+/**
+ * sin(pi/2 * x) for x in Q31 (x in [-1, 1)); result in Q31, clipped to [-INT32_MAX, INT32_MAX].
+ * Odd minimax polynomial of degree 11 in x (x * P(x^2), 6 coefficients, approximation error
+ * 0.03 LSB), Horner evaluation in Q31 with one final Q30 step: 7 rounding Q31 multiplies.
+ * Max error against double over the whole input range: see the precision table (a few LSB,
+ * ~1e-9). Monotone to within that error; odd symmetric: f(-x) == -f(x) exactly for
+ * x != INT32_MIN (computed on |x|, sign restored). Saturates: yes (never exceeds +-INT32_MAX).
+ * Used for the RC law's sine boundary layer sin(pi mu / (2 eps)), eq. (40).
+ */
+int32_t vsv_q_sin_hpi(int32_t x_q31);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_Q_H */

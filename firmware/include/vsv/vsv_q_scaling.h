@@ -1,0 +1,49 @@
+/**
+ * @file vsv_q_scaling.h
+ * @brief THE scaling table of the fixed-point controller family: every signal's unit, range
+ *        and Q-format. Every fixed-point module takes its formats from here, nowhere else.
+ *
+ * A signal in format Qm.n is an int32_t raw with value = raw * 2^-n (m + n = 31, plus sign),
+ * range [-2^m, 2^m) and resolution (LSB) 2^-n. The ranges are chosen from the physics of the
+ * identified plant (docs/fixed-point.md, "Scaling table") with headroom; a value that leaves
+ * its range is SATURATED by the primitive that computes it (vsv_q.h), never wrapped, and the
+ * law flags it where the float law would have flagged a non-finite value.
+ *
+ * Gains (configuration constants) are not in this table: each is a vsv_q_gain_t whose shift
+ * the host converter chooses once per configuration for full 31-bit precision
+ * (vsv_q_convert.h); its input and output signals are the table's.
+ *
+ * X-macro: VSV_Q_SIGNALS(X) expands X(name, frac_bits, "Qm.n", "unit", range, "what") for
+ * every signal (the precision tool prints one row per signal from it).
+ */
+#ifndef VSV_Q_SCALING_H
+#define VSV_Q_SCALING_H
+
+/* Fraction bits n of each signal (value = raw * 2^-n). */
+#define VSV_QF_Y_M        31  /**< Q0.31   +-1 m        LSB 4.66e-10 m: y, yd, y - yd       */
+#define VSV_QF_V_M_S      27  /**< Q4.27   +-16 m/s     LSB 7.45e-9 m/s: ydot, yd'          */
+#define VSV_QF_A_M_S2     23  /**< Q8.23   +-256 m/s^2  LSB 1.19e-7: yd''                   */
+#define VSV_QF_J_M_S3     17  /**< Q14.17  +-16384 m/s^3 LSB 7.63e-6: yd'''                 */
+#define VSV_QF_FORCE_N    12  /**< Q19.12  +-524288 N   LSB 2.44e-4 N: x2, u1, z2           */
+#define VSV_QF_FDOT_N_S    0  /**< Q31.0   +-2.1e9 N/s  LSB 1 N/s: du1/dt                   */
+#define VSV_QF_OMEGA_RAD_S 19 /**< Q12.19  +-4096 rad/s LSB 1.91e-6: x3, u2, z3             */
+#define VSV_QF_VOLT_V     21  /**< Q10.21  +-1024 V     LSB 4.77e-7 V: u (command)          */
+#define VSV_QF_Z11        27  /**< Q4.27   +-16 kg m    LSB 7.45e-9: z11 = m (y - yd)       */
+#define VSV_QF_Z12        25  /**< Q6.25   +-64 kg m/s  LSB 2.98e-8: z12 = m (ydot - yd')   */
+#define VSV_QF_UNIT       30  /**< Q1.30   +-2          LSB 9.31e-10: dimensionless (tau, s) */
+#define VSV_QF_SIN        31  /**< Q0.31   [-1, 1)      sine / boundary-layer argument      */
+
+#define VSV_Q_SIGNALS(X)                                                                      \
+  X(y_m, VSV_QF_Y_M, "Q0.31", "m", 1.0, "rod position y, reference yd, y - yd")              \
+  X(v_m_s, VSV_QF_V_M_S, "Q4.27", "m/s", 16.0, "rod velocity (estimate), yd'")               \
+  X(a_m_s2, VSV_QF_A_M_S2, "Q8.23", "m/s^2", 256.0, "yd''")                                  \
+  X(j_m_s3, VSV_QF_J_M_S3, "Q14.17", "m/s^3", 16384.0, "yd'''")                              \
+  X(force_n, VSV_QF_FORCE_N, "Q19.12", "N", 524288.0, "x2 = S1P1-S2P2, u1, z2 = x2 - u1")    \
+  X(fdot_n_s, VSV_QF_FDOT_N_S, "Q31.0", "N/s", 2147483648.0, "du1/dt")                       \
+  X(omega_rad_s, VSV_QF_OMEGA_RAD_S, "Q12.19", "rad/s", 4096.0, "x3 = omega, u2, z3")       \
+  X(volt_v, VSV_QF_VOLT_V, "Q10.21", "V", 1024.0, "voltage command u")                       \
+  X(z11, VSV_QF_Z11, "Q4.27", "kg m", 16.0, "z11 = m (y - yd)")                              \
+  X(z12, VSV_QF_Z12, "Q6.25", "kg m/s", 64.0, "z12 = m (ydot - yd')")                        \
+  X(unit, VSV_QF_UNIT, "Q1.30", "1", 2.0, "dimensionless: tau, Phi/eps ratios")
+
+#endif /* VSV_Q_SCALING_H */

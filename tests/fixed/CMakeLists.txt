@@ -1,0 +1,54 @@
+# Fixed-point family (label firmware): primitives' precision table, no-float check, laws vs
+# float, closed loop fixed vs float RC. See docs/fixed-point.md.
+
+# --- precision table: the tool recomputes it and compares with the checked-in expectation.
+add_executable(vsv_q_precision ${VSV_SOURCE_DIR}/tools/q_precision.c)
+target_link_libraries(vsv_q_precision PRIVATE vsv_law_q m)
+target_compile_options(vsv_q_precision PRIVATE -Wall -Wextra -Wpedantic -Werror)
+add_test(NAME fixed_q_precision_table
+         COMMAND vsv_q_precision --check ${CMAKE_CURRENT_SOURCE_DIR}/q_precision_expected.csv)
+set_tests_properties(fixed_q_precision_table PROPERTIES LABELS firmware TIMEOUT 300)
+
+# --- no floating point in the fixed-point library's object files.
+# Check chosen (docs/fixed-point.md): (1) vsv_law_q is compiled with -mgeneral-regs-only where
+# the compiler has it, so float code cannot even compile; (2) `nm` on every object file of
+# vsv_law_q: no undefined soft-float/libm symbol (__aeabi_f*/d*, __*sf*/__*df* helpers,
+# sin/sinf/sqrt/...); (3) the disassembly (objdump -d) contains no FPU/SSE/x87 instruction or
+# register. A negative control (an object that does use float) must be caught by the same
+# script, so the check itself is tested.
+add_library(vsv_fixed_float_canary OBJECT float_canary.c)
+target_compile_options(vsv_fixed_float_canary PRIVATE -O2)
+add_test(NAME fixed_no_float
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+                 "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:vsv_law_q>,;>" -DEXPECT=clean
+                 -DGENERAL_REGS_ONLY=${VSV_LAW_Q_GENERAL_REGS_ONLY}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+add_test(NAME fixed_no_float_detects_canary
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+                 "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:vsv_fixed_float_canary>,;>" -DEXPECT=float
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+set_tests_properties(fixed_no_float fixed_no_float_detects_canary PROPERTIES LABELS firmware)
+# The object files must exist before the checks run: build them with `all`.
+add_custom_target(vsv_fixed_objects ALL DEPENDS vsv_law_q vsv_fixed_float_canary)
+
+# --- unit tests of the primitives and the laws (GoogleTest).
+set(_fixed_srcs test_q_primitives.cpp)
+set(_fixed_libs vsv_law_q)
+foreach(src test_hti_smc_q.cpp test_ref_q.cpp test_rc_q.cpp test_controller_q.cpp)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
+    list(APPEND _fixed_srcs ${src})
+  endif()
+endforeach()
+if(TARGET vsv_law_q_convert)
+  list(APPEND _fixed_libs vsv_law_q_convert)
+endif()
+vsv_add_gtest(vsv_fixed_tests LABEL firmware SOURCES ${_fixed_srcs} LIBS ${_fixed_libs})
+vsv_host_flags(vsv_fixed_tests)
+
+# --- closed loop, identified plant: fixed vs float RC (needs the plant and the config builder).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_q.cpp" AND TARGET vsv_controller_config
+   AND TARGET vsv_law_q_convert)
+  vsv_add_gtest(vsv_fixed_closed_loop LABEL firmware SOURCES test_closed_loop_q.cpp
+                LIBS vsv_law_q_convert vsv_controller_config)
+  vsv_host_flags(vsv_fixed_closed_loop)
+endif()

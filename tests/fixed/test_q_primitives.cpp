@@ -1,0 +1,105 @@
+// Behaviour of the fixed-point primitives at their edges: saturation (never wrapping),
+// rounding direction, division by zero, sine symmetry/monotonicity/bounds. The whole-range
+// precision against double is the table test (fixed_q_precision_table).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "vsv/vsv_q.h"
+
+namespace {
+
+TEST(QPrimitives, AddSubSaturateInsteadOfWrapping) {
+  EXPECT_EQ(vsv_q_add(INT32_MAX, 1), INT32_MAX);
+  EXPECT_EQ(vsv_q_add(INT32_MIN, -1), INT32_MIN);
+  EXPECT_EQ(vsv_q_sub(INT32_MIN, 1), INT32_MIN);
+  EXPECT_EQ(vsv_q_sub(INT32_MAX, -1), INT32_MAX);
+  EXPECT_EQ(vsv_q_sub(0, INT32_MIN), INT32_MAX);
+  EXPECT_EQ(vsv_q_add(123, -23), 100);
+}
+
+TEST(QPrimitives, NegAbsOfMostNegativeSaturate) {
+  EXPECT_EQ(vsv_q_neg(INT32_MIN), INT32_MAX);
+  EXPECT_EQ(vsv_q_abs(INT32_MIN), INT32_MAX);
+  EXPECT_EQ(vsv_q_neg(-5), 5);
+  EXPECT_EQ(vsv_q_abs(-5), 5);
+}
+
+TEST(QPrimitives, MulRoundsHalfUpAndSaturates) {
+  // Q31 (-1)*(-1) = +1 is not representable: saturates.
+  EXPECT_EQ(vsv_q31_mul(INT32_MIN, INT32_MIN), INT32_MAX);
+  EXPECT_EQ(vsv_q31_mul(INT32_MIN, INT32_MAX), -INT32_MAX);
+  // 3 * 1 / 2 = 1.5 -> 2 ; -3 * 1 / 2 = -1.5 -> -1 (ties towards +inf)
+  EXPECT_EQ(vsv_q_mul(3, 1, 1u), 2);
+  EXPECT_EQ(vsv_q_mul(-3, 1, 1u), -1);
+  EXPECT_EQ(vsv_q_mul(-5, 1, 1u), -2);
+  // shift 0: integer product, saturating
+  EXPECT_EQ(vsv_q_mul(65536, 65536, 0u), INT32_MAX);
+  EXPECT_EQ(vsv_q_mul(-65536, 65536, 0u), INT32_MIN);
+  // 0.5 * 0.5 in Q31
+  EXPECT_EQ(vsv_q31_mul(1 << 30, 1 << 30), 1 << 29);
+  // shift above 62 is clamped, never undefined
+  EXPECT_EQ(vsv_q_mul(INT32_MAX, INT32_MAX, 200u), 1);
+}
+
+TEST(QPrimitives, Mul16IsExactFor16BitOperands) {
+  EXPECT_EQ(vsv_q_mul16(INT16_MIN, INT16_MIN, 0u), 1073741824);
+  EXPECT_EQ(vsv_q_mul16(16384, 16384, 15u), 8192);
+  EXPECT_EQ(vsv_q_mul16(-3, 1, 1u), -1);
+}
+
+TEST(QPrimitives, ShiftsSaturateAndRound) {
+  EXPECT_EQ(vsv_q_shl(1 << 30, 1u), INT32_MAX);
+  EXPECT_EQ(vsv_q_shl(-(1 << 30), 1u), INT32_MIN);
+  EXPECT_EQ(vsv_q_shl(-(1 << 30) - 1, 1u), INT32_MIN);
+  EXPECT_EQ(vsv_q_shl(-3, 2u), -12);
+  EXPECT_EQ(vsv_q_shr(5, 1u), 3);    // 2.5 -> 3
+  EXPECT_EQ(vsv_q_shr(-5, 1u), -2);  // -2.5 -> -2
+  EXPECT_EQ(vsv_q_shr(INT32_MIN, 31u), -1);
+  EXPECT_EQ(vsv_q_shr(INT32_MAX, 31u), 1);
+  EXPECT_EQ(vsv_q_shr(INT32_MAX, 32u), 0);
+  EXPECT_EQ(vsv_q_shr(INT32_MIN, 40u), 0);
+}
+
+TEST(QPrimitives, DivRoundsSaturatesAndHandlesZero) {
+  EXPECT_EQ(vsv_q_div(1, 3, 31u), 715827883);   // 2^31/3 = 715827882.67
+  EXPECT_EQ(vsv_q_div(-1, 3, 31u), -715827883);
+  EXPECT_EQ(vsv_q_div(1, 1, 31u), INT32_MAX);   // +1 in Q31: saturates
+  EXPECT_EQ(vsv_q_div(-1, 1, 31u), INT32_MIN);  // -1 in Q31: exact
+  EXPECT_EQ(vsv_q_div(INT32_MIN, -1, 0u), INT32_MAX);
+  EXPECT_EQ(vsv_q_div(5, 0, 10u), INT32_MAX);
+  EXPECT_EQ(vsv_q_div(-5, 0, 10u), INT32_MIN);
+  EXPECT_EQ(vsv_q_div(0, 0, 10u), 0);
+  EXPECT_EQ(vsv_q_div(7, 2, 0u), 4);   // 3.5 -> 4 (half away from zero)
+  EXPECT_EQ(vsv_q_div(-7, 2, 0u), -4);
+}
+
+TEST(QPrimitives, SineIsOddBoundedAndMonotone) {
+  EXPECT_EQ(vsv_q_sin_hpi(0), 0);
+  EXPECT_LE(vsv_q_sin_hpi(INT32_MAX), INT32_MAX);
+  EXPECT_GE(vsv_q_sin_hpi(INT32_MIN), -INT32_MAX);
+  EXPECT_GT(vsv_q_sin_hpi(INT32_MAX), INT32_MAX - 8);  // sin(pi/2) = 1 within a few LSB
+  int32_t prev = vsv_q_sin_hpi(INT32_MIN);
+  for (int64_t x = INT32_MIN; x <= INT32_MAX; x += 4099) {
+    const int32_t xi = static_cast<int32_t>(x);
+    const int32_t s = vsv_q_sin_hpi(xi);
+    if (xi != INT32_MIN) {
+      EXPECT_EQ(vsv_q_sin_hpi(-xi), -s) << xi;
+    }
+    EXPECT_GE(static_cast<int64_t>(s), static_cast<int64_t>(prev) - 4) << "monotone to within rounding at x = " << xi;
+    if (s > prev) prev = s;
+  }
+  // half way: sin(pi/4)
+  EXPECT_NEAR(vsv_q_sin_hpi(1 << 30) / 2147483648.0, std::sqrt(0.5), 5e-9);
+}
+
+TEST(QPrimitives, GainApplyIsMulWithTheGainsShift) {
+  vsv_q_gain_t g;
+  g.k = 3 << 28;  // 0.375 * 2^31 with shift 31 -> 0.375
+  g.shift = 31u;
+  EXPECT_EQ(vsv_q_gain_apply(g, 1 << 20), 393216);
+  EXPECT_EQ(vsv_q_gain_apply(g, INT32_MIN), -805306368);
+}
+
+}  // namespace
