@@ -1,0 +1,41 @@
+/**
+ * @file vsv_main.c
+ * @brief Main loop of the bare-metal image: frames in -> node; tick -> node tick -> frames out.
+ *
+ * The only unbounded loop of the firmware is the outer for(;;) here; each pass is bounded
+ * (at most VSV_RX_RING_SIZE frames drained, at most VSV_APP_MAX_TX frames sent).
+ */
+#include <stdint.h>
+
+#include "vsv/vsv_port.h"
+#include "vsv_app.h"
+#include "vsv_cortexm.h"
+#include "vsv_rx_ring.h"
+
+#ifndef VSV_PORT_BITRATE_BPS
+#define VSV_PORT_BITRATE_BPS 500000u
+#endif
+#ifndef VSV_PORT_TICK_PERIOD_US
+#define VSV_PORT_TICK_PERIOD_US 1000u
+#endif
+
+void vsv_main(void) {
+  const vsv_port_config_t cfg = {VSV_PORT_BITRATE_BPS, VSV_PORT_TICK_PERIOD_US, 0};
+  if (vsv_port_init(&cfg) != VSV_OK || vsv_app_init() != VSV_OK) {
+    vsv_system_reset(); /* configuration error: nothing safe to run; see vsv_startup.c */
+  }
+  for (;;) {
+    vsv_can_frame_t f;
+    for (uint32_t i = 0u; i < VSV_RX_RING_SIZE && vsv_port_receive(&f) == 1; ++i) {
+      vsv_app_on_frame(&f);
+    }
+    if (vsv_port_tick_take() > 0u) {
+      vsv_can_frame_t tx[VSV_APP_MAX_TX];
+      const uint32_t n = vsv_app_tick(tx);
+      for (uint32_t i = 0u; i < n && i < VSV_APP_MAX_TX; ++i) {
+        (void)vsv_port_send(&tx[i]); /* a full TX queue is counted by the port */
+      }
+    }
+    vsv_port_wait();
+  }
+}

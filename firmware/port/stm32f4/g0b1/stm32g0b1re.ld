@@ -1,0 +1,9 @@
+/* STM32G0B1RE: 512 KiB flash at 0x08000000, 144 KiB SRAM at 0x20000000 (RM0444 2.2,
+ * DS13560). */
+MEMORY
+{
+  FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 512K
+  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 144K
+}
+__vsv_stack_min = 1K;
+INCLUDE vsv_sections.ld
