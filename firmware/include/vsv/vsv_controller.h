@@ -1,0 +1,135 @@
+/**
+ * @file vsv_controller.h
+ * @brief The VSV-EHA actuator controller: reference generator + rod-velocity estimator + one
+ *        control law (RC, RC-literal, SMC or HTI) + voltage saturation + measurement checks.
+ *        This is the only law header the node logic needs.
+ *
+ * Integration (one actuator, one tick):
+ *     vsv_controller_config_t cfg;      // built by hil/config from the parameter files (host)
+ *                                       // or a generated const table (MCU); caller owns it
+ *     vsv_controller_state_t st;        // caller owns it; no heap anywhere
+ *     vsv_controller_init(&cfg, &st, y0_m);          // y0_m: measured position at start
+ *     vsv_controller_set_demand(&cfg, &st, d_m);     // whenever the FADEC demand changes
+ *     every tick k:  vsv_controller_step(&cfg, &st, &meas_k, &out);  apply out.u_v until k+1
+ *
+ * Timing. step() is called exactly once per tick_s with the measurements sampled at tick k;
+ * it returns the voltage for [t_k, t_k+1). The reference advances one tick per call; a demand
+ * set between calls takes effect at the next call, smoothly (vsv_ref.h). tick_s: 1e-4..1e-2 s
+ * (default 1 ms). The law assumes the voltage is applied with at most one tick of latency.
+ *
+ * Each step:
+ *  1. checks the measurements: NaN/inf -> VSV_STATUS_FAULT_MEAS_NAN; outside
+ *     [y_min_m, y_max_m], |force| > force_max_n or |omega| > omega_max_rad_s ->
+ *     VSV_STATUS_FAULT_MEAS_RANGE. On a fault the output is the safe output u_v = 0 V (the
+ *     motor coasts; the EHA's pump stops driving the rod), the estimator is not updated, the
+ *     reference still advances (time goes on), and step returns VSV_OK. The fault is not
+ *     latched here: the next valid tick resumes the law (latching is the node's job).
+ *  2. the velocity estimator (vsv_vel_est.h) gives ydot_est_m_s (fed to every law);
+ *  3. the reference sample of this tick (vsv_ref.h);
+ *  4. the law (vsv_rc.h, vsv_smc.h, vsv_hti.h) gives u_unsat_v;
+ *  5. a non-finite result -> VSV_STATUS_FAULT_INTERNAL and 0 V; |u| > u_max_v ->
+ *     VSV_STATUS_SATURATED and u = +-u_max_v.  out.u_v is always finite, |u_v| <= u_max_v.
+ *
+ * Config errors: init returns VSV_E_CONFIG_BASE - field. Field numbers: 1..9 below; 10..19
+ * reference (vsv_ref.h); 20..29 estimator (vsv_vel_est.h); 40..49 HTI; 50..59 SMC; 60..99 RC;
+ * 160..199 RC-literal (RC field + 100). vsv_controller_config_field_name() names a code.
+ * Only the selected law's config is checked (the others may be left zeroed).
+ *
+ * Ownership / threads: config is read-only and may be shared; a state belongs to one caller;
+ * functions are re-entrant on distinct states, not thread-safe on one state; no globals.
+ * Complexity: O(1) per call, bounded (no loops over data, no recursion, no heap).
+ */
+#ifndef VSV_CONTROLLER_H
+#define VSV_CONTROLLER_H
+
+#include <stdint.h>
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_ref.h"
+#include "vsv/vsv_vel_est.h"
+#include "vsv/vsv_hti.h"
+#include "vsv/vsv_smc.h"
+#include "vsv/vsv_rc.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum { VSV_LAW_RC = 0, VSV_LAW_RC_LITERAL = 1, VSV_LAW_SMC = 2, VSV_LAW_HTI = 3 }
+    vsv_law_kind_t;
+
+enum {
+  VSV_CTRL_F_TICK = 1, VSV_CTRL_F_LAW = 2, VSV_CTRL_F_UMAX = 3, VSV_CTRL_F_YMIN = 4,
+  VSV_CTRL_F_YMAX = 5, VSV_CTRL_F_FMAX = 6, VSV_CTRL_F_WMAX = 7, VSV_CTRL_F_TICK_MISMATCH = 8
+};
+
+typedef struct {
+  float tick_s;              /**< control tick [s] 1e-4..1e-2; ref/est/rc tick_s must equal it */
+  vsv_law_kind_t law;        /**< which law step() runs */
+  float u_max_v;             /**< drive voltage limit [V] > 0: |u_v| <= u_max_v */
+  float y_min_m;             /**< lowest plausible position measurement [m] */
+  float y_max_m;             /**< highest plausible position measurement [m] > y_min_m */
+  float force_max_n;         /**< |force_n| above this is a range fault [N] > 0 */
+  float omega_max_rad_s;     /**< |omega_rad_s| above this is a range fault [rad/s] > 0 */
+  vsv_ref_config_t ref;      /**< reference generator */
+  vsv_vel_est_config_t est;  /**< velocity estimator */
+  vsv_rc_config_t rc;        /**< VSV_LAW_RC */
+  vsv_rc_config_t rc_literal;/**< VSV_LAW_RC_LITERAL */
+  vsv_smc_config_t smc;      /**< VSV_LAW_SMC */
+  vsv_hti_config_t hti;      /**< VSV_LAW_HTI */
+} vsv_controller_config_t;
+
+typedef struct {
+  vsv_ref_state_t ref;
+  vsv_vel_est_state_t est;
+  vsv_rc_state_t rc;
+  uint32_t ticks;            /**< steps since init (saturates at UINT32_MAX) */
+  float u_prev_v;            /**< output of the previous step [V] */
+  uint32_t magic;
+} vsv_controller_state_t;
+
+typedef struct {
+  float u_v;                 /**< voltage to apply over [t_k, t_k+1) [V], finite, |u| <= u_max */
+  uint32_t status;           /**< VSV_STATUS_* bits of this tick */
+  float yd_m;                /**< reference of this tick [m] */
+  float ydot_est_m_s;        /**< velocity estimate of this tick [m/s] */
+  float yd_dot_m_s;          /**< reference velocity [m/s] */
+  float yd_ddot_m_s2;        /**< reference acceleration [m/s^2] */
+  float yd_dddot_m_s3;       /**< reference jerk [m/s^3] */
+  float u_unsat_v;           /**< law output before saturation [V] (0 on a fault) */
+  float ydot_used_m_s;       /**< velocity the law used (estimate, or the true one) [m/s] */
+} vsv_controller_out_t;
+
+/** Validates cfg (the selected law's part), initialises reference (at rest at y0_m),
+ *  estimator and law. Returns VSV_OK, VSV_E_NULL, VSV_E_RANGE (y0_m not finite / outside
+ *  [ref.y_min_m, ref.y_max_m]) or VSV_E_CONFIG_BASE - field. */
+int32_t vsv_controller_init(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                            float y0_m);
+
+/** New set-point [m]: the reference plans a smooth C3 trajectory from its current state.
+ *  VSV_E_RANGE (state unchanged) if not finite or outside [ref.y_min_m, ref.y_max_m]. */
+int32_t vsv_controller_set_demand(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                                  float demand_m);
+
+/** One tick (see the file comment). VSV_E_NULL / VSV_E_STATE on misuse (out then holds 0 V
+ *  and VSV_STATUS_FAULT_INTERNAL if out is not NULL); bad measurements are a status, not an
+ *  error. */
+int32_t vsv_controller_step(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                            const vsv_meas_t *meas, vsv_controller_out_t *out);
+
+/** Analysis only (ideal-velocity comparison): as step(), but the law uses ydot_true_m_s
+ *  instead of the estimate (the estimator still runs and is reported). Not for the node. */
+int32_t vsv_controller_step_ideal_velocity(const vsv_controller_config_t *cfg,
+                                           vsv_controller_state_t *st, const vsv_meas_t *meas,
+                                           float ydot_true_m_s, vsv_controller_out_t *out);
+
+/** Name of the config field of an init error code ("ref.rise_time_s", "rc.eps1", ...), or
+ *  "" if the code is not a config error. Never NULL. */
+const char *vsv_controller_config_field_name(int32_t code);
+
+/** Name of a law kind ("rc", "rc-literal", "smc", "hti"; "?" otherwise). */
+const char *vsv_controller_law_name(vsv_law_kind_t law);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_CONTROLLER_H */

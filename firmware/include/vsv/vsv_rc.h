@@ -1,0 +1,138 @@
+/**
+ * @file vsv_rc.h
+ * @brief The paper's three-loop backstepping robust control (RC), eqs. 32-40, N = 3, in two
+ *        variants that share one config type:
+ *          - vsv_rc_*          the engineered law that works at a 1 ms tick (the product);
+ *          - vsv_rc_literal_*  the paper read literally (printed bounds of Section 5, Q = I,
+ *                              Table 2 values, beta1/beta2 = "rho1 = 1000, rho2 = 300"), kept
+ *                              so that its failure can be shown (docs/control-law.md).
+ *
+ * States (eq. 6):  x11 = m (y - yd), x12 = m (y' - yd'), x2 = S1 P1 - S2 P2 (measured force),
+ * x3 = omega (measured). Transform (eq. 32): z1 = x1, z2 = x2 - u1, z3 = x3 - u2, with u1 the
+ * virtual pressure-difference force [N] and u2 the virtual motor speed [rad/s].
+ * Loop i robust control (eq. 40):
+ *     Phi_i = B_i^T dV_i/dz_i,  V_i = z_i^T P_i z_i,  A_i^T P_i + P_i A_i = -Q_i
+ *     rho_i = rho_hi / (1 - rho_Ei),   mu_i = Phi_i rho_i
+ *     u1i   = -rho_i sign(mu_i)            |mu_i| >  eps_i
+ *     u1i   = -rho_i sin(pi mu_i / 2 eps_i) |mu_i| <= eps_i      (polynomial sine, bit-exact)
+ *     u2i   = -beta_i Phi_i (i < 3)
+ * The engineered law adds the *known* part of each h_i (Assumption 2) as a compensation term
+ * and bounds only the uncertain remainder with rho_hi; docs/control-law.md gives every term,
+ * the loop bandwidths and each deviation from the paper with its reason.
+ *
+ * Units: SI everywhere, named in each field. Tick: the law is static in the measurements (it
+ * keeps no dynamic state besides what the docs list) and is evaluated once per tick.
+ * Ownership / threads: caller-owned config (const) and state; not thread-safe on one state.
+ * Complexity: O(1), a fixed number of float operations, no loops beyond fixed small bounds.
+ */
+#ifndef VSV_RC_H
+#define VSV_RC_H
+
+#include <stdint.h>
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_ref.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Config field numbers (error code VSV_E_CONFIG_BASE - field); +100 for the literal variant
+ *  when it is checked as part of vsv_controller (the variant's own init returns these). */
+enum {
+  VSV_RC_F_TICK = 60, VSV_RC_F_S1, VSV_RC_F_S2, VSV_RC_F_MASS, VSV_RC_F_BETA, VSV_RC_F_V0,
+  VSV_RC_F_KQ, VSV_RC_F_KM, VSV_RC_F_JA, VSV_RC_F_BM, VSV_RC_F_BP, VSV_RC_F_STROKE,
+  VSV_RC_F_LOAD_F0, VSV_RC_F_LOAD_K, VSV_RC_F_LOAD_Y0, VSV_RC_F_LOAD_C,
+  VSV_RC_F_K11, VSV_RC_F_K12, VSV_RC_F_K2, VSV_RC_F_K3, VSV_RC_F_BETA1, VSV_RC_F_BETA2,
+  VSV_RC_F_EPS1, VSV_RC_F_EPS2, VSV_RC_F_EPS3, VSV_RC_F_Q11, VSV_RC_F_Q12, VSV_RC_F_Q2,
+  VSV_RC_F_Q3, VSV_RC_F_DFF, VSV_RC_F_DF, VSV_RC_F_DQC1, VSV_RC_F_DQC2, VSV_RC_F_DDQ,
+  VSV_RC_F_DQ, VSV_RC_F_DTB, VSV_RC_F_DKM, VSV_RC_F_VERR, VSV_RC_F_LAST
+};
+#define VSV_RC_LITERAL_FIELD_OFFSET 100
+
+typedef struct {
+  float tick_s;          /**< control tick [s], 1e-4 .. 1e-2 */
+  /* ---- design model (from the plant parameter file, never retyped) ---- */
+  float S1_m2;           /**< piston area, chamber 1 [m^2] > 0 */
+  float S2_m2;           /**< piston area, chamber 2 [m^2] > 0 */
+  float mass_kg;         /**< rod + piston mass m [kg] > 0 */
+  float beta_e_pa;       /**< bulk modulus [Pa] > 0 */
+  float V0_m3;           /**< dead volume per chamber [m^3] > 0 */
+  float kq_m3_rad;       /**< pump displacement [m^3/rad] > 0 */
+  float km_nm_v;         /**< nominal motor constant k_m-bar [N m / V] > 0 */
+  float Ja_kgm2;         /**< rotor + pump inertia [kg m^2] > 0 */
+  float Bm_nms_rad;      /**< motor viscous damping [N m s / rad] >= 0 */
+  float Bp_ns_m;         /**< piston viscous friction [N s / m] >= 0 */
+  float stroke_m;        /**< cylinder length l [m] > 0 */
+  float load_f0_n;       /**< load model Ff-bar = f0 + k (y - y0) + c y'  [N] */
+  float load_k_n_m;      /**< load stiffness [N/m] (any sign, finite) */
+  float load_y0_m;       /**< load reference position [m] */
+  float load_c_ns_m;     /**< load viscous coefficient [N s/m] (any sign, finite) */
+  /* ---- gains (controller parameter file) ---- */
+  float k11;             /**< f1 stiffness [1/s^2] > 0 (eq. 10) */
+  float k12;             /**< f1 damping [1/s] > 0 */
+  float k2;              /**< f2 = -k2 z2 [1/s] > 0 */
+  float k3;              /**< f3 = -k3 z3 [1/s] > 0 */
+  float beta1;           /**< u21 = -beta1 Phi1, > 0 (unit: see docs) */
+  float beta2;           /**< u22 = -beta2 Phi2, > 0 */
+  float eps1;            /**< boundary layer of mu1, > 0 */
+  float eps2;            /**< boundary layer of mu2, > 0 */
+  float eps3;            /**< boundary layer of mu3, > 0 */
+  float q11;             /**< Q1 = diag(q11, q12) weight on z11, > 0 (literal: ignored, Q = I) */
+  float q12;             /**< weight on z12, > 0 */
+  float q2;              /**< Q2 (scalar) > 0 */
+  float q3;              /**< Q3 (scalar) > 0 */
+  /* ---- design uncertainty bounds (controller file; scenarios must stay inside) ---- */
+  float dFf_max_n;       /**< |dFf| load uncertainty [N] >= 0 */
+  float dF_max_n;        /**< |dF| friction uncertainty [N] >= 0 */
+  float dQc1_max_m3_s;   /**< |dQc1| leakage, chamber 1 [m^3/s] >= 0 */
+  float dQc2_max_m3_s;   /**< |dQc2| leakage, chamber 2 [m^3/s] >= 0 */
+  float ddq_max_m3_s;    /**< |ddq| pump flow error [m^3/s] >= 0 */
+  float dQ_max_m3_s;     /**< |dQ| thermal flow error [m^3/s] >= 0 */
+  float dTb_max_nm;      /**< |dTb| load torque [N m] >= 0 */
+  float dkm_max_nm_v;    /**< |dkm| motor-constant uncertainty [N m/V], < km_nm_v */
+  float vel_err_max_m_s; /**< bound on |y' - yhat'| of the estimator [m/s] >= 0 */
+} vsv_rc_config_t;
+
+/** Per-tick diagnostics of the last step. */
+typedef struct {
+  float u1_n;        /**< virtual force [N] */
+  float u2_rad_s;    /**< virtual motor speed [rad/s] */
+  float z2_n;        /**< x2 - u1 [N] */
+  float z3_rad_s;    /**< x3 - u2 [rad/s] */
+  float mu[3];       /**< mu_1..3 of eq. 40 */
+  float rho[3];      /**< rho_1..3 */
+} vsv_rc_diag_t;
+
+typedef struct {
+  float p11, p12, p22;  /**< P1 (symmetric 2x2) from A1^T P1 + P1 A1 = -Q1 */
+  float p2, p3;         /**< P2, P3 (scalars) */
+  float rhoE3;          /**< dkm / km */
+  uint32_t literal;     /**< 1: initialised by vsv_rc_literal_init */
+  vsv_rc_diag_t diag;   /**< diagnostics of the last step */
+  uint32_t magic;
+} vsv_rc_state_t;
+
+/** Solves the 2x2 Lyapunov equation for A1 = [0 1; -k11 -k12] and Q = diag(q11, q12):
+ *  p12 = q11 / (2 k11), p22 = (p12 + q12/2) / k12, p11 = k12 p12 + k11 p22 (closed form). */
+void vsv_rc_lyap2(float k11, float k12, float q11, float q12, float *p11, float *p12, float *p22);
+
+/** Sine boundary layer of eq. 40: -rho sign(mu) for |mu| > eps, -rho sin(pi mu / 2 eps) else.
+ *  Continuous at |mu| = eps; rho >= 0, eps > 0. */
+float vsv_rc_boundary(float mu, float rho, float eps);
+
+/** sin(x) for |x| <= pi/2 by a fixed odd polynomial (max error < 1e-6), bit-identical on every
+ *  IEEE-754 float target compiled with -ffp-contract=off. Clamps outside. */
+float vsv_rc_sin_half_pi(float x);
+
+int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st);
+int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_law_in_t *in,
+                    float *u_v);
+
+int32_t vsv_rc_literal_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st);
+int32_t vsv_rc_literal_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st,
+                            const vsv_law_in_t *in, float *u_v);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_RC_H */

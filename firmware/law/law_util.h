@@ -1,0 +1,27 @@
+/* Internal helpers of firmware/law (not installed, not included by other modules). */
+#ifndef VSV_LAW_UTIL_H
+#define VSV_LAW_UTIL_H
+
+#include <math.h>
+#include <stdint.h>
+#include <stddef.h>
+
+#include "vsv/vsv_common.h"
+
+#define VSV_TICK_MIN_S 1.0e-4f
+#define VSV_TICK_MAX_S 1.0e-2f
+#define VSV_CFG_ERR(field) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(field))
+#define VSV_LAW_PI 3.14159265358979f
+
+static inline int vsv_finite(float x) { return isfinite(x) ? 1 : 0; }
+static inline int vsv_positive(float x) { return (isfinite(x) && x > 0.0f) ? 1 : 0; }
+static inline int vsv_nonneg(float x) { return (isfinite(x) && x >= 0.0f) ? 1 : 0; }
+static inline int vsv_in_range(float x, float lo, float hi) {
+  return (isfinite(x) && x >= lo && x <= hi) ? 1 : 0;
+}
+static inline float vsv_clampf(float x, float lo, float hi) {
+  return (x < lo) ? lo : ((x > hi) ? hi : x);
+}
+static inline float vsv_signf(float x) { return (x > 0.0f) ? 1.0f : ((x < 0.0f) ? -1.0f : 0.0f); }
+
+#endif

@@ -1,0 +1,295 @@
+/* Controller dispatch: see vsv_controller.h. */
+#include "vsv/vsv_controller.h"
+
+#include "law_util.h"
+
+#define VSV_CTRL_MAGIC 0x43544c31u /* "CTL1" */
+
+static int32_t check_top(const vsv_controller_config_t *cfg) {
+  if (!vsv_in_range(cfg->tick_s, VSV_TICK_MIN_S, VSV_TICK_MAX_S)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_TICK);
+  }
+  if (cfg->law != VSV_LAW_RC && cfg->law != VSV_LAW_RC_LITERAL && cfg->law != VSV_LAW_SMC &&
+      cfg->law != VSV_LAW_HTI) {
+    return VSV_CFG_ERR(VSV_CTRL_F_LAW);
+  }
+  if (!vsv_positive(cfg->u_max_v)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_UMAX);
+  }
+  if (!vsv_finite(cfg->y_min_m)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_YMIN);
+  }
+  if (!vsv_finite(cfg->y_max_m) || !(cfg->y_max_m > cfg->y_min_m)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_YMAX);
+  }
+  if (!vsv_positive(cfg->force_max_n)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_FMAX);
+  }
+  if (!vsv_positive(cfg->omega_max_rad_s)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_WMAX);
+  }
+  if (cfg->ref.tick_s != cfg->tick_s || cfg->est.tick_s != cfg->tick_s ||
+      (cfg->law == VSV_LAW_RC && cfg->rc.tick_s != cfg->tick_s) ||
+      (cfg->law == VSV_LAW_RC_LITERAL && cfg->rc_literal.tick_s != cfg->tick_s)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_TICK_MISMATCH);
+  }
+  return VSV_OK;
+}
+
+int32_t vsv_controller_init(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                            float y0_m) {
+  int32_t rc;
+  if (cfg == NULL || st == NULL) {
+    return VSV_E_NULL;
+  }
+  st->magic = 0u;
+  rc = check_top(cfg);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  rc = vsv_ref_init(&cfg->ref, &st->ref, y0_m);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  rc = vsv_vel_est_init(&cfg->est, &st->est, y0_m);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  switch (cfg->law) {
+    case VSV_LAW_RC:
+      rc = vsv_rc_init(&cfg->rc, &st->rc);
+      break;
+    case VSV_LAW_RC_LITERAL:
+      rc = vsv_rc_literal_init(&cfg->rc_literal, &st->rc);
+      if (rc <= VSV_E_CONFIG_BASE) {
+        rc -= VSV_RC_LITERAL_FIELD_OFFSET;
+      }
+      break;
+    case VSV_LAW_SMC:
+      rc = vsv_smc_check(&cfg->smc);
+      break;
+    default:
+      rc = vsv_hti_check(&cfg->hti);
+      break;
+  }
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  st->ticks = 0u;
+  st->u_prev_v = 0.0f;
+  st->magic = VSV_CTRL_MAGIC;
+  return VSV_OK;
+}
+
+int32_t vsv_controller_set_demand(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                                  float demand_m) {
+  if (cfg == NULL || st == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_CTRL_MAGIC) {
+    return VSV_E_STATE;
+  }
+  return vsv_ref_set_demand(&cfg->ref, &st->ref, demand_m);
+}
+
+static void out_safe(vsv_controller_out_t *out, uint32_t status) {
+  out->u_v = 0.0f;
+  out->status = status;
+  out->u_unsat_v = 0.0f;
+}
+
+static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                         const vsv_meas_t *meas, const float *ydot_true, vsv_controller_out_t *out) {
+  vsv_law_in_t in;
+  vsv_ref_sample_t ref;
+  float vhat = 0.0f;
+  float u = 0.0f;
+  uint32_t status = 0u;
+  int32_t rc;
+  if (out != NULL) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    out->yd_m = 0.0f;
+    out->ydot_est_m_s = 0.0f;
+    out->yd_dot_m_s = 0.0f;
+    out->yd_ddot_m_s2 = 0.0f;
+    out->yd_dddot_m_s3 = 0.0f;
+    out->ydot_used_m_s = 0.0f;
+  }
+  if (cfg == NULL || st == NULL || meas == NULL || out == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_CTRL_MAGIC) {
+    return VSV_E_STATE;
+  }
+  if (st->ticks < 0xFFFFFFFFu) {
+    st->ticks += 1u;
+  }
+  rc = vsv_ref_step(&cfg->ref, &st->ref, &ref);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  out->yd_m = ref.yd_m;
+  out->yd_dot_m_s = ref.yd_dot_m_s;
+  out->yd_ddot_m_s2 = ref.yd_ddot_m_s2;
+  out->yd_dddot_m_s3 = ref.yd_dddot_m_s3;
+
+  /* 1. measurement checks */
+  if (!vsv_finite(meas->y_m) || !vsv_finite(meas->force_n) || !vsv_finite(meas->omega_rad_s) ||
+      (ydot_true != NULL && !vsv_finite(*ydot_true))) {
+    status |= VSV_STATUS_FAULT_MEAS_NAN;
+  } else if (meas->y_m < cfg->y_min_m || meas->y_m > cfg->y_max_m ||
+             fabsf(meas->force_n) > cfg->force_max_n ||
+             fabsf(meas->omega_rad_s) > cfg->omega_max_rad_s) {
+    status |= VSV_STATUS_FAULT_MEAS_RANGE;
+  }
+  if (status != 0u) {
+    out_safe(out, status);
+    out->ydot_est_m_s = st->est.vhat_m_s;
+    st->u_prev_v = 0.0f;
+    return VSV_OK;
+  }
+  /* 2. velocity estimate */
+  rc = vsv_vel_est_step(&cfg->est, &st->est, meas->y_m, meas->omega_rad_s, &vhat);
+  if (rc != VSV_OK) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    st->u_prev_v = 0.0f;
+    return VSV_OK;
+  }
+  out->ydot_est_m_s = vhat;
+  /* 3.-4. the law */
+  in.y_m = meas->y_m;
+  in.ydot_m_s = (ydot_true != NULL) ? *ydot_true : vhat;
+  in.force_n = meas->force_n;
+  in.omega_rad_s = meas->omega_rad_s;
+  in.ref = ref;
+  out->ydot_used_m_s = in.ydot_m_s;
+  switch (cfg->law) {
+    case VSV_LAW_RC:
+      rc = vsv_rc_step(&cfg->rc, &st->rc, &in, &u);
+      break;
+    case VSV_LAW_RC_LITERAL:
+      rc = vsv_rc_literal_step(&cfg->rc_literal, &st->rc, &in, &u);
+      break;
+    case VSV_LAW_SMC:
+      rc = vsv_smc_step(&cfg->smc, &in, &u);
+      break;
+    default:
+      rc = vsv_hti_step(&cfg->hti, &in, &u);
+      break;
+  }
+  if (rc != VSV_OK || !vsv_finite(u)) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    st->u_prev_v = 0.0f;
+    return VSV_OK;
+  }
+  /* 5. saturation */
+  out->u_unsat_v = u;
+  if (u > cfg->u_max_v) {
+    u = cfg->u_max_v;
+    status |= VSV_STATUS_SATURATED;
+  } else if (u < -cfg->u_max_v) {
+    u = -cfg->u_max_v;
+    status |= VSV_STATUS_SATURATED;
+  }
+  if ((cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) &&
+      fabsf(st->rc.diag.mu[0]) <= cfg->rc.eps1 && fabsf(st->rc.diag.mu[1]) <= cfg->rc.eps2 &&
+      fabsf(st->rc.diag.mu[2]) <= cfg->rc.eps3) {
+    status |= VSV_STATUS_BOUNDARY_LAYER;
+  }
+  out->u_v = u;
+  out->status = status;
+  st->u_prev_v = u;
+  return VSV_OK;
+}
+
+int32_t vsv_controller_step(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                            const vsv_meas_t *meas, vsv_controller_out_t *out) {
+  return step_impl(cfg, st, meas, NULL, out);
+}
+
+int32_t vsv_controller_step_ideal_velocity(const vsv_controller_config_t *cfg,
+                                           vsv_controller_state_t *st, const vsv_meas_t *meas,
+                                           float ydot_true_m_s, vsv_controller_out_t *out) {
+  return step_impl(cfg, st, meas, &ydot_true_m_s, out);
+}
+
+const char *vsv_controller_law_name(vsv_law_kind_t law) {
+  switch (law) {
+    case VSV_LAW_RC:
+      return "rc";
+    case VSV_LAW_RC_LITERAL:
+      return "rc-literal";
+    case VSV_LAW_SMC:
+      return "smc";
+    case VSV_LAW_HTI:
+      return "hti";
+    default:
+      return "?";
+  }
+}
+
+typedef struct {
+  int32_t field;
+  const char *name;
+} field_name_t;
+
+static const field_name_t k_fields[] = {
+    {VSV_CTRL_F_TICK, "tick_s"}, {VSV_CTRL_F_LAW, "law"}, {VSV_CTRL_F_UMAX, "u_max_v"},
+    {VSV_CTRL_F_YMIN, "y_min_m"}, {VSV_CTRL_F_YMAX, "y_max_m"},
+    {VSV_CTRL_F_FMAX, "force_max_n"}, {VSV_CTRL_F_WMAX, "omega_max_rad_s"},
+    {VSV_CTRL_F_TICK_MISMATCH, "tick_s (ref/est/rc tick_s differ from tick_s)"},
+    {VSV_REF_F_TICK, "ref.tick_s"}, {VSV_REF_F_RISE, "ref.rise_time_s"},
+    {VSV_REF_F_VMAX, "ref.v_max_m_s"}, {VSV_REF_F_AMAX, "ref.a_max_m_s2"},
+    {VSV_REF_F_YMIN, "ref.y_min_m"}, {VSV_REF_F_YMAX, "ref.y_max_m"},
+    {VSV_VEL_F_TICK, "est.tick_s"}, {VSV_VEL_F_MODE, "est.mode"}, {VSV_VEL_F_S1, "est.S1_m2"},
+    {VSV_VEL_F_S2, "est.S2_m2"}, {VSV_VEL_F_V0, "est.V0_m3"}, {VSV_VEL_F_BETA, "est.beta_e_pa"},
+    {VSV_VEL_F_KQ, "est.kq_m3_rad"}, {VSV_VEL_F_STROKE, "est.stroke_m"},
+    {VSV_VEL_F_W0, "est.w0_rad_s (w0 * tick_s must be < 0.5)"}, {VSV_VEL_F_ZETA, "est.zeta"},
+    {VSV_HTI_F_KH1, "hti.kh1_v_kgm"}, {VSV_HTI_F_KH2, "hti.kh2_v_s_kgm"},
+    {VSV_HTI_F_MASS, "hti.mass_kg"},
+    {VSV_SMC_F_KS1, "smc.ks1_v"}, {VSV_SMC_F_KS2, "smc.ks2"}, {VSV_SMC_F_KS3, "smc.ks3_s"},
+    {VSV_SMC_F_EPS, "smc.eps_kgm"}, {VSV_SMC_F_MASS, "smc.mass_kg"},
+};
+
+
+static const char *const k_rc_prefixed[2][VSV_RC_F_LAST - VSV_RC_F_TICK] = {
+    {"rc.tick_s", "rc.S1_m2", "rc.S2_m2", "rc.mass_kg", "rc.beta_e_pa", "rc.V0_m3",
+     "rc.kq_m3_rad", "rc.km_nm_v", "rc.Ja_kgm2", "rc.Bm_nms_rad", "rc.Bp_ns_m", "rc.stroke_m",
+     "rc.load_f0_n", "rc.load_k_n_m", "rc.load_y0_m", "rc.load_c_ns_m", "rc.k11", "rc.k12",
+     "rc.k2", "rc.k3", "rc.beta1", "rc.beta2", "rc.eps1", "rc.eps2", "rc.eps3", "rc.q11",
+     "rc.q12", "rc.q2", "rc.q3", "rc.dFf_max_n", "rc.dF_max_n", "rc.dQc1_max_m3_s",
+     "rc.dQc2_max_m3_s", "rc.ddq_max_m3_s", "rc.dQ_max_m3_s", "rc.dTb_max_nm",
+     "rc.dkm_max_nm_v (must be < km_nm_v)", "rc.vel_err_max_m_s"},
+    {"rc_literal.tick_s", "rc_literal.S1_m2", "rc_literal.S2_m2", "rc_literal.mass_kg",
+     "rc_literal.beta_e_pa", "rc_literal.V0_m3", "rc_literal.kq_m3_rad", "rc_literal.km_nm_v",
+     "rc_literal.Ja_kgm2", "rc_literal.Bm_nms_rad", "rc_literal.Bp_ns_m", "rc_literal.stroke_m",
+     "rc_literal.load_f0_n", "rc_literal.load_k_n_m", "rc_literal.load_y0_m",
+     "rc_literal.load_c_ns_m", "rc_literal.k11", "rc_literal.k12", "rc_literal.k2",
+     "rc_literal.k3", "rc_literal.beta1", "rc_literal.beta2", "rc_literal.eps1",
+     "rc_literal.eps2", "rc_literal.eps3", "rc_literal.q11", "rc_literal.q12", "rc_literal.q2",
+     "rc_literal.q3", "rc_literal.dFf_max_n", "rc_literal.dF_max_n", "rc_literal.dQc1_max_m3_s",
+     "rc_literal.dQc2_max_m3_s", "rc_literal.ddq_max_m3_s", "rc_literal.dQ_max_m3_s",
+     "rc_literal.dTb_max_nm", "rc_literal.dkm_max_nm_v (must be < km_nm_v)",
+     "rc_literal.vel_err_max_m_s"}};
+
+const char *vsv_controller_config_field_name(int32_t code) {
+  int32_t field;
+  uint32_t i;
+  if (code > VSV_E_CONFIG_BASE) {
+    return "";
+  }
+  field = (int32_t)VSV_E_CONFIG_BASE - code;
+  for (i = 0u; i < (uint32_t)(sizeof k_fields / sizeof k_fields[0]); ++i) {
+    if (k_fields[i].field == field) {
+      return k_fields[i].name;
+    }
+  }
+  if (field >= VSV_RC_F_TICK && field < VSV_RC_F_LAST) {
+    return k_rc_prefixed[0][field - VSV_RC_F_TICK];
+  }
+  if (field >= VSV_RC_F_TICK + VSV_RC_LITERAL_FIELD_OFFSET &&
+      field < VSV_RC_F_LAST + VSV_RC_LITERAL_FIELD_OFFSET) {
+    return k_rc_prefixed[1][field - VSV_RC_F_TICK - VSV_RC_LITERAL_FIELD_OFFSET];
+  }
+  return "";
+}

@@ -1,0 +1,87 @@
+/* Shared RC pieces: config check, Lyapunov weights, boundary layer, polynomial sine. */
+#include "vsv/vsv_rc.h"
+
+#include "law_util.h"
+#include "rc_internal.h"
+
+float vsv_rc_sin_half_pi(float x) {
+  float x2;
+  const float h = 0.5f * VSV_LAW_PI;
+  if (x > h) {
+    x = h;
+  } else if (x < -h) {
+    x = -h;
+  }
+  x2 = x * x;
+  /* Taylor to x^11: truncation < 6e-8 on [-pi/2, pi/2]. */
+  return x * (1.0f + x2 * (-1.0f / 6.0f +
+                           x2 * (1.0f / 120.0f +
+                                 x2 * (-1.0f / 5040.0f +
+                                       x2 * (1.0f / 362880.0f + x2 * (-1.0f / 39916800.0f))))));
+}
+
+float vsv_rc_boundary(float mu, float rho, float eps) {
+  if (mu > eps) {
+    return -rho;
+  }
+  if (mu < -eps) {
+    return rho;
+  }
+  return -rho * vsv_rc_sin_half_pi(0.5f * VSV_LAW_PI * mu / eps);
+}
+
+void vsv_rc_lyap2(float k11, float k12, float q11, float q12, float *p11, float *p12,
+                  float *p22) {
+  float a = q11 / (2.0f * k11);
+  float c = (a + 0.5f * q12) / k12;
+  *p12 = a;
+  *p22 = c;
+  *p11 = k12 * a + k11 * c;
+}
+
+int32_t vsv_rc_check_config(const vsv_rc_config_t *c) {
+  if (c == NULL) {
+    return VSV_E_NULL;
+  }
+  if (!vsv_in_range(c->tick_s, VSV_TICK_MIN_S, VSV_TICK_MAX_S)) return VSV_CFG_ERR(VSV_RC_F_TICK);
+  if (!vsv_positive(c->S1_m2)) return VSV_CFG_ERR(VSV_RC_F_S1);
+  if (!vsv_positive(c->S2_m2)) return VSV_CFG_ERR(VSV_RC_F_S2);
+  if (!vsv_positive(c->mass_kg)) return VSV_CFG_ERR(VSV_RC_F_MASS);
+  if (!vsv_positive(c->beta_e_pa)) return VSV_CFG_ERR(VSV_RC_F_BETA);
+  if (!vsv_positive(c->V0_m3)) return VSV_CFG_ERR(VSV_RC_F_V0);
+  if (!vsv_positive(c->kq_m3_rad)) return VSV_CFG_ERR(VSV_RC_F_KQ);
+  if (!vsv_positive(c->km_nm_v)) return VSV_CFG_ERR(VSV_RC_F_KM);
+  if (!vsv_positive(c->Ja_kgm2)) return VSV_CFG_ERR(VSV_RC_F_JA);
+  if (!vsv_nonneg(c->Bm_nms_rad)) return VSV_CFG_ERR(VSV_RC_F_BM);
+  if (!vsv_nonneg(c->Bp_ns_m)) return VSV_CFG_ERR(VSV_RC_F_BP);
+  if (!vsv_positive(c->stroke_m)) return VSV_CFG_ERR(VSV_RC_F_STROKE);
+  if (!vsv_finite(c->load_f0_n)) return VSV_CFG_ERR(VSV_RC_F_LOAD_F0);
+  if (!vsv_finite(c->load_k_n_m)) return VSV_CFG_ERR(VSV_RC_F_LOAD_K);
+  if (!vsv_finite(c->load_y0_m)) return VSV_CFG_ERR(VSV_RC_F_LOAD_Y0);
+  if (!vsv_finite(c->load_c_ns_m)) return VSV_CFG_ERR(VSV_RC_F_LOAD_C);
+  if (!vsv_positive(c->k11)) return VSV_CFG_ERR(VSV_RC_F_K11);
+  if (!vsv_positive(c->k12)) return VSV_CFG_ERR(VSV_RC_F_K12);
+  if (!vsv_positive(c->k2)) return VSV_CFG_ERR(VSV_RC_F_K2);
+  if (!vsv_positive(c->k3)) return VSV_CFG_ERR(VSV_RC_F_K3);
+  if (!vsv_positive(c->beta1)) return VSV_CFG_ERR(VSV_RC_F_BETA1);
+  if (!vsv_positive(c->beta2)) return VSV_CFG_ERR(VSV_RC_F_BETA2);
+  if (!vsv_positive(c->eps1)) return VSV_CFG_ERR(VSV_RC_F_EPS1);
+  if (!vsv_positive(c->eps2)) return VSV_CFG_ERR(VSV_RC_F_EPS2);
+  if (!vsv_positive(c->eps3)) return VSV_CFG_ERR(VSV_RC_F_EPS3);
+  if (!vsv_positive(c->q11)) return VSV_CFG_ERR(VSV_RC_F_Q11);
+  if (!vsv_positive(c->q12)) return VSV_CFG_ERR(VSV_RC_F_Q12);
+  if (!vsv_positive(c->q2)) return VSV_CFG_ERR(VSV_RC_F_Q2);
+  if (!vsv_positive(c->q3)) return VSV_CFG_ERR(VSV_RC_F_Q3);
+  if (!vsv_nonneg(c->dFf_max_n)) return VSV_CFG_ERR(VSV_RC_F_DFF);
+  if (!vsv_nonneg(c->dF_max_n)) return VSV_CFG_ERR(VSV_RC_F_DF);
+  if (!vsv_nonneg(c->dQc1_max_m3_s)) return VSV_CFG_ERR(VSV_RC_F_DQC1);
+  if (!vsv_nonneg(c->dQc2_max_m3_s)) return VSV_CFG_ERR(VSV_RC_F_DQC2);
+  if (!vsv_nonneg(c->ddq_max_m3_s)) return VSV_CFG_ERR(VSV_RC_F_DDQ);
+  if (!vsv_nonneg(c->dQ_max_m3_s)) return VSV_CFG_ERR(VSV_RC_F_DQ);
+  if (!vsv_nonneg(c->dTb_max_nm)) return VSV_CFG_ERR(VSV_RC_F_DTB);
+  if (!vsv_nonneg(c->dkm_max_nm_v) || !(c->dkm_max_nm_v < c->km_nm_v)) {
+    return VSV_CFG_ERR(VSV_RC_F_DKM);
+  }
+  if (!vsv_nonneg(c->vel_err_max_m_s)) return VSV_CFG_ERR(VSV_RC_F_VERR);
+  return VSV_OK;
+}

@@ -1,0 +1,84 @@
+/* Rod-velocity estimator: see vsv_vel_est.h. */
+#include "vsv/vsv_vel_est.h"
+
+#include "law_util.h"
+
+#define VSV_VEL_MAGIC 0x56454c31u /* "VEL1" */
+
+int32_t vsv_vel_est_init(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st, float y0_m) {
+  if (cfg == NULL || st == NULL) {
+    return VSV_E_NULL;
+  }
+  st->magic = 0u;
+  if (!vsv_in_range(cfg->tick_s, VSV_TICK_MIN_S, VSV_TICK_MAX_S)) {
+    return VSV_CFG_ERR(VSV_VEL_F_TICK);
+  }
+  if (cfg->mode != VSV_VEL_EST_FLOW && cfg->mode != VSV_VEL_EST_DIFF) {
+    return VSV_CFG_ERR(VSV_VEL_F_MODE);
+  }
+  if (!vsv_positive(cfg->S1_m2)) {
+    return VSV_CFG_ERR(VSV_VEL_F_S1);
+  }
+  if (!vsv_positive(cfg->S2_m2)) {
+    return VSV_CFG_ERR(VSV_VEL_F_S2);
+  }
+  if (!vsv_positive(cfg->V0_m3)) {
+    return VSV_CFG_ERR(VSV_VEL_F_V0);
+  }
+  if (!vsv_positive(cfg->beta_e_pa)) {
+    return VSV_CFG_ERR(VSV_VEL_F_BETA);
+  }
+  if (!vsv_positive(cfg->kq_m3_rad)) {
+    return VSV_CFG_ERR(VSV_VEL_F_KQ);
+  }
+  if (!vsv_positive(cfg->stroke_m)) {
+    return VSV_CFG_ERR(VSV_VEL_F_STROKE);
+  }
+  if (!vsv_positive(cfg->w0_rad_s) || !(cfg->w0_rad_s * cfg->tick_s < 0.5f)) {
+    return VSV_CFG_ERR(VSV_VEL_F_W0);
+  }
+  if (!vsv_in_range(cfg->zeta, 0.3f, 3.0f)) {
+    return VSV_CFG_ERR(VSV_VEL_F_ZETA);
+  }
+  if (!vsv_finite(y0_m)) {
+    return VSV_E_RANGE;
+  }
+  st->yhat_m = y0_m;
+  st->bhat_m_s = 0.0f;
+  st->vhat_m_s = 0.0f;
+  st->magic = VSV_VEL_MAGIC;
+  return VSV_OK;
+}
+
+float vsv_vel_est_flow_gain(const vsv_vel_est_config_t *cfg, float y_m) {
+  float y = vsv_clampf(y_m, 0.0f, cfg->stroke_m);
+  float l1 = cfg->beta_e_pa / (cfg->V0_m3 / cfg->S1_m2 + y);
+  float l2 = cfg->beta_e_pa / (cfg->V0_m3 / cfg->S2_m2 + (cfg->stroke_m - y));
+  return (l1 + l2) * cfg->kq_m3_rad / (l1 * cfg->S1_m2 + l2 * cfg->S2_m2);
+}
+
+int32_t vsv_vel_est_step(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st, float y_m,
+                         float omega_rad_s, float *vhat_m_s) {
+  float v_flow, err, l1, l2, vhat, yn, bn;
+  if (cfg == NULL || st == NULL || vhat_m_s == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_VEL_MAGIC) {
+    return VSV_E_STATE;
+  }
+  v_flow = (cfg->mode == VSV_VEL_EST_FLOW) ? vsv_vel_est_flow_gain(cfg, y_m) * omega_rad_s : 0.0f;
+  l1 = 2.0f * cfg->zeta * cfg->w0_rad_s;
+  l2 = cfg->w0_rad_s * cfg->w0_rad_s;
+  err = y_m - st->yhat_m;
+  vhat = v_flow + st->bhat_m_s;
+  yn = st->yhat_m + cfg->tick_s * (vhat + l1 * err);
+  bn = st->bhat_m_s + cfg->tick_s * l2 * err;
+  if (!vsv_finite(vhat) || !vsv_finite(yn) || !vsv_finite(bn)) {
+    return VSV_E_RANGE;
+  }
+  st->yhat_m = yn;
+  st->bhat_m_s = bn;
+  st->vhat_m_s = vhat;
+  *vhat_m_s = vhat;
+  return VSV_OK;
+}
