@@ -1,0 +1,297 @@
+#!/usr/bin/env python3
+"""Flash, RAM and worst stack depth of the bare-metal images, against the budgets.
+
+    .venv/bin/python tools/mcu/size_report.py build/cortex-m4f [build/cortex-m0plus ...]
+        [--check] [--json out.json] [--flash-budget 16384] [--ram-budget 1024]
+
+Flash  = every allocated section stored in flash: vectors + .text (+ rodata) + exidx/extab +
+         the .data initialisers (arm-none-eabi-size -A).
+Static = .data + .bss (arm-none-eabi-size -A); the stack is not a section (see
+         firmware/port/stm32f4/common/vsv_sections.ld).
+Stack  = worst depth of the main thread (Reset_Handler -> vsv_main -> ... ; the tick path is
+         the deepest branch through vsv_app_tick and is printed separately) + the deepest
+         interrupt handler + the exception frame the core pushes (one priority level, so
+         handlers do not nest): 32 B on Cortex-M0+, 104 B on Cortex-M4F (extended frame with
+         lazy FP state, the main thread uses the FPU), +4 B alignment each.
+RAM    = Static + Stack: what the image needs of RAM; checked against the RAM budget.
+
+Per-function frames come from the compiler's -fstack-usage files (.su) where they exist, else
+(libgcc, newlib) from the push / vpush / sub sp instructions of the function's disassembly
+(marked "asm"). The call graph comes from the disassembly of the linked image (bl, and b/b.w to
+another function's entry = tail call), so it is the graph of the code that actually runs. An
+indirect call (blx/bx to a register), a recursion or a dynamic (unbounded) frame is an error:
+no finite worst case exists for them.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from elf32 import Elf32, ElfError  # noqa: E402
+from mcu_build import BuildError, load_build, tool  # noqa: E402
+
+EXC_FRAME = {"cortex-m4f": 104 + 4, "cortex-m0plus": 32 + 4}
+FLASH_SECTIONS = (".isr_vector", ".text", ".ARM.extab", ".ARM.exidx", ".init_array", ".data")
+RAM_SECTIONS = (".data", ".bss")
+HEAP_SYMBOLS = ("malloc", "_malloc_r", "free", "_free_r", "calloc", "realloc", "_sbrk", "_sbrk_r", "sbrk")
+
+
+class ReportError(Exception):
+    pass
+
+
+def section_sizes(elf: str) -> dict[str, int]:
+    out = subprocess.run([tool("size"), "-A", elf], check=True, capture_output=True, text=True).stdout
+    sizes = {}
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) >= 3 and parts[0].startswith(".") and parts[1].isdigit():
+            sizes[parts[0]] = int(parts[1])
+    return sizes
+
+
+def read_su(build_dir: Path) -> dict[str, tuple[int, str, str]]:
+    """function -> (bytes, qualifier, file) from every .su file of the build."""
+    frames: dict[str, tuple[int, str, str]] = {}
+    for su in build_dir.rglob("*.su"):
+        for line in su.read_text(errors="replace").splitlines():
+            parts = line.split("\t")
+            if len(parts) != 3:
+                continue
+            loc, n, qual = parts
+            name = loc.rsplit(":", 1)[-1]
+            try:
+                size = int(n)
+            except ValueError:
+                continue
+            if name not in frames or size > frames[name][0]:
+                frames[name] = (size, qual, su.name)
+    return frames
+
+
+_FUNC_RE = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
+_INSN_RE = re.compile(r"^\s*([0-9a-f]+):\s+(\S+)\s*(.*)$")
+_TARGET_RE = re.compile(r"\b[0-9a-f]+ <([^>+]+)>")
+_REGLIST_RE = re.compile(r"\{([^}]*)\}")
+_SUBSP_RE = re.compile(r"sp,\s*(?:sp,\s*)?#(\d+)")
+
+
+def _reglist_bytes(ops: str) -> int:
+    m = _REGLIST_RE.search(ops)
+    if not m:
+        return 0
+    n = 0
+    for item in m.group(1).split(","):
+        item = item.strip()
+        if "-" in item:
+            a, b = item.split("-")
+            k = int(b[1:]) - int(a[1:]) + 1
+        else:
+            a, k = item, 1
+        n += k * (8 if a.startswith("d") else 4)
+    return n
+
+
+def disassemble(elf: str, funcs: set[str]):
+    """-> (calls: func -> set(callee), indirect: func -> [insn], asm_frame: func -> bytes)."""
+    out = subprocess.run([tool("objdump"), "-d", "--no-show-raw-insn", elf], check=True,
+                         capture_output=True, text=True).stdout
+    calls: dict[str, set[str]] = {}
+    indirect: dict[str, list[str]] = {}
+    frame: dict[str, int] = {}
+    cur = None
+    for line in out.splitlines():
+        m = _FUNC_RE.match(line)
+        if m:
+            cur = m.group(2)
+            calls.setdefault(cur, set())
+            frame.setdefault(cur, 0)
+            continue
+        if cur is None:
+            continue
+        m = _INSN_RE.match(line)
+        if not m:
+            continue
+        mnem, ops = m.group(2), m.group(3)
+        base = mnem.split(".")[0]
+        if base in ("push", "vpush") or (base == "stmdb" and ops.startswith("sp!")):
+            frame[cur] += _reglist_bytes(ops)
+        elif base in ("sub", "subw") and ops.startswith("sp,"):
+            mm = _SUBSP_RE.search(ops)
+            if mm:
+                frame[cur] += int(mm.group(1))
+        if base in ("bl", "blx") or re.fullmatch(r"b(eq|ne|cs|cc|mi|pl|vs|vc|hi|ls|ge|lt|gt|le|al)?", base):
+            t = _TARGET_RE.search(ops)
+            if t:
+                target = t.group(1)
+                if target != cur and target in funcs and "+" not in ops.split("<", 1)[1]:
+                    calls[cur].add(target)
+            elif base in ("blx",) or (base.startswith("b") and ops.startswith("r")):
+                indirect.setdefault(cur, []).append(f"{mnem} {ops}")
+        elif base == "bx" and ops.strip() != "lr":
+            indirect.setdefault(cur, []).append(f"{mnem} {ops}")
+    return calls, indirect, frame
+
+
+class StackGraph:
+    def __init__(self, elf: Elf32, build_dir: Path):
+        self.funcs = {s.name for s in elf.functions()}
+        self.su = read_su(build_dir)
+        self.calls, self.indirect, self.asm_frame = disassemble(str(elf.path), self.funcs)
+        self.memo: dict[str, tuple[int, list[str]]] = {}
+
+    def frame(self, f: str) -> tuple[int, str]:
+        if f in self.su:
+            n, qual, _ = self.su[f]
+            if "dynamic" in qual and "bounded" not in qual:
+                raise ReportError(f"{f}: dynamic stack frame ({qual}): no finite worst case")
+            return n, "su"
+        return self.asm_frame.get(f, 0), "asm"
+
+    def worst(self, f: str, path: tuple[str, ...] = ()) -> tuple[int, list[str]]:
+        if f in path:
+            raise ReportError(f"recursion: {' -> '.join(path + (f,))}")
+        if f in self.memo:
+            return self.memo[f]
+        if f in self.indirect:
+            raise ReportError(f"{f}: indirect call(s) {self.indirect[f]}: call graph not static")
+        own, _ = self.frame(f)
+        best, best_path = 0, []
+        for c in sorted(self.calls.get(f, ())):
+            d, p = self.worst(c, path + (f,))
+            if d > best:
+                best, best_path = d, p
+        self.memo[f] = (own + best, [f] + best_path)
+        return self.memo[f]
+
+
+def vector_handlers(elf: Elf32) -> list[str]:
+    vec = elf.section(".isr_vector")
+    if vec is None:
+        raise ReportError(f"{elf.path}: no .isr_vector section")
+    sec_idx = elf.sections.index(vec)
+    off = elf._shdrs[sec_idx][4]
+    words = [int.from_bytes(elf.raw[off + 4 * i: off + 4 * i + 4], "little") for i in range(vec.size // 4)]
+    names = []
+    for w in words[1:]:
+        if w == 0:
+            continue
+        fn = elf.function_at(w)
+        if fn is None:
+            raise ReportError(f"{elf.path}: vector 0x{w:08x} points to no function")
+        if fn.name not in names:
+            names.append(fn.name)
+    return names, words[0]
+
+
+def report_image(elf_path: str, build_dir: Path, core: str) -> dict:
+    elf = Elf32(elf_path)
+    sizes = section_sizes(elf_path)
+    flash = sum(sizes.get(s, 0) for s in FLASH_SECTIONS)
+    static = sum(sizes.get(s, 0) for s in RAM_SECTIONS)
+    problems = []
+    heap = [s for s in HEAP_SYMBOLS if s in elf.symbols]
+    if heap:
+        problems.append(f"heap symbols present: {', '.join(heap)}")
+    vec = elf.section(".isr_vector")
+    if vec is None or vec.addr != 0x08000000:
+        problems.append("vector table is not at 0x08000000")
+    handlers, initial_sp = vector_handlers(elf)
+    g = StackGraph(elf, build_dir)
+    entry = "Reset_Handler"
+    main_depth, main_path = g.worst(entry)
+    tick_fn = "vsv_app_tick" if "vsv_app_tick" in g.funcs else None
+    if tick_fn:
+        tick_inner, tick_path = g.worst(tick_fn)
+        tick_depth = g.frame(entry)[0] + g.frame("vsv_main")[0] + tick_inner
+        tick_path = [entry, "vsv_main"] + tick_path
+    else:
+        tick_depth, tick_path = 0, []
+    isr = [(h,) + g.worst(h) for h in handlers if h != entry]
+    isr_depth, isr_name, isr_path = 0, "", []
+    for h, d, p in isr:
+        if d > isr_depth:
+            isr_depth, isr_name, isr_path = d, h, p
+    stack = main_depth + isr_depth + EXC_FRAME[core]
+    unknown = sorted({f for f in main_path + isr_path + tick_path if g.frame(f)[1] == "asm"})
+    return {
+        "image": Path(elf_path).name, "core": core, "flash_bytes": flash, "static_ram_bytes": static,
+        "data_bytes": sizes.get(".data", 0), "bss_bytes": sizes.get(".bss", 0),
+        "main_stack_bytes": main_depth, "main_path": main_path,
+        "tick_stack_bytes": tick_depth, "tick_path": tick_path,
+        "isr_stack_bytes": isr_depth, "isr_worst": isr_name, "isr_path": isr_path,
+        "exception_frame_bytes": EXC_FRAME[core], "stack_bytes": stack,
+        "ram_bytes": static + stack, "frames_from_disassembly": unknown,
+        "initial_sp": initial_sp, "problems": problems,
+    }
+
+
+def frames_table(g_paths: dict) -> str:
+    return " -> ".join(g_paths)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("build_dirs", nargs="+", help="cross build directories (build/cortex-m4f ...)")
+    ap.add_argument("--check", action="store_true", help="exit 1 when an image is over a budget")
+    ap.add_argument("--flash-budget", type=int, default=16 * 1024)
+    ap.add_argument("--ram-budget", type=int, default=1024)
+    ap.add_argument("--json", help="write the figures as JSON")
+    a = ap.parse_args(argv)
+    rows, failed = [], []
+    try:
+        for bd in a.build_dirs:
+            info = load_build(bd)
+            for elf in (info["fw_elf"], info["bench_elf"]):
+                r = report_image(elf, Path(bd), info["core"])
+                r["app"] = info["app"]
+                r["budgeted"] = elf == info["fw_elf"]
+                rows.append(r)
+    except (BuildError, ElfError, ReportError, subprocess.CalledProcessError) as e:
+        print(f"size_report: error: {e}", file=sys.stderr)
+        return 2
+    hdr = (f"{'image':<22}{'core':<15}{'app':<9}{'flash B':>9}{'data B':>8}{'bss B':>7}"
+           f"{'main stk':>9}{'tick stk':>9}{'isr stk':>8}{'exc fr':>7}{'RAM B':>7}  budget")
+    print(hdr)
+    print("-" * len(hdr))
+    for r in rows:
+        verdict = "-"
+        if r["budgeted"]:
+            over = []
+            if r["flash_bytes"] > a.flash_budget:
+                over.append(f"flash {r['flash_bytes']} > {a.flash_budget}")
+            if r["ram_bytes"] > a.ram_budget:
+                over.append(f"RAM {r['ram_bytes']} > {a.ram_budget}")
+            over += r["problems"]
+            verdict = "OK" if not over else "FAIL: " + "; ".join(over)
+            if over:
+                failed.append(r["image"])
+        print(f"{r['image']:<22}{r['core']:<15}{r['app']:<9}{r['flash_bytes']:>9}{r['data_bytes']:>8}"
+              f"{r['bss_bytes']:>7}{r['main_stack_bytes']:>9}{r['tick_stack_bytes']:>9}"
+              f"{r['isr_stack_bytes']:>8}{r['exception_frame_bytes']:>7}{r['ram_bytes']:>7}  {verdict}")
+    print(f"\nbudgets: flash <= {a.flash_budget} B, RAM = data + bss + (main stack + worst ISR stack"
+          f" + exception frame) <= {a.ram_budget} B (node images only; bench images for reference)")
+    for r in rows:
+        if r["budgeted"]:
+            print(f"{r['image']}: worst main-thread path ({r['main_stack_bytes']} B): {' -> '.join(r['main_path'])}")
+            print(f"{r['image']}: tick path ({r['tick_stack_bytes']} B): {' -> '.join(r['tick_path'])}")
+            print(f"{r['image']}: worst ISR ({r['isr_stack_bytes']} B): {' -> '.join(r['isr_path'])}")
+            if r["frames_from_disassembly"]:
+                print(f"{r['image']}: frames from disassembly (no .su): {', '.join(r['frames_from_disassembly'])}")
+    if any(r["app"] == "standin" for r in rows):
+        print("NOTE: app 'standin' = the port's stand-in node logic (vsv_node not built yet)")
+    if a.json:
+        Path(a.json).write_text(json.dumps(rows, indent=2))
+    if a.check and failed:
+        print(f"size_report: over budget: {', '.join(failed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
