@@ -1,0 +1,86 @@
+# Scenario 1 of the paper ('low-frequency uncertainty'): every channel is one sine at its full bound,
+# 0.05-0.7 Hz, seeded phase. Bounds and frequencies: docs/plant.md §6. Sensor noise as in a real LVDT,
+# pressure transducers and a resolver.
+schema: scenario
+name: scenario1
+description: "Low-frequency uncertainty on every channel (paper Scenario 1), mild sensor noise"
+values:
+  dFf_bound_n: 280
+  dFf_bias_frac: 0
+  dFf_lf_amp_frac: 1.0
+  dFf_lf_freq_hz: 0.5
+  dFf_hf_amp_frac: 0
+  dFf_hf_freq_hz: 0
+  dFf_noise_amp_frac: 0
+  dFf_noise_bw_hz: 0
+  dF_bound_n: 100
+  dF_bias_frac: 0
+  dF_lf_amp_frac: 1.0
+  dF_lf_freq_hz: 0.3
+  dF_hf_amp_frac: 0
+  dF_hf_freq_hz: 0
+  dF_noise_amp_frac: 0
+  dF_noise_bw_hz: 0
+  dQc1_bound_m3_s: 1e-06
+  dQc1_bias_frac: 0
+  dQc1_lf_amp_frac: 1.0
+  dQc1_lf_freq_hz: 0.2
+  dQc1_hf_amp_frac: 0
+  dQc1_hf_freq_hz: 0
+  dQc1_noise_amp_frac: 0
+  dQc1_noise_bw_hz: 0
+  dQc2_bound_m3_s: 1e-06
+  dQc2_bias_frac: 0
+  dQc2_lf_amp_frac: 1.0
+  dQc2_lf_freq_hz: 0.25
+  dQc2_hf_amp_frac: 0
+  dQc2_hf_freq_hz: 0
+  dQc2_noise_amp_frac: 0
+  dQc2_noise_bw_hz: 0
+  ddq_bound_m3_s: 1e-05
+  ddq_bias_frac: 0
+  ddq_lf_amp_frac: 1.0
+  ddq_lf_freq_hz: 0.4
+  ddq_hf_amp_frac: 0
+  ddq_hf_freq_hz: 0
+  ddq_noise_amp_frac: 0
+  ddq_noise_bw_hz: 0
+  dQ_bound_m3_s: 5e-06
+  dQ_bias_frac: 0
+  dQ_lf_amp_frac: 1.0
+  dQ_lf_freq_hz: 0.1
+  dQ_hf_amp_frac: 0
+  dQ_hf_freq_hz: 0
+  dQ_noise_amp_frac: 0
+  dQ_noise_bw_hz: 0
+  dTb_bound_n_m: 5
+  dTb_bias_frac: 0
+  dTb_lf_amp_frac: 1.0
+  dTb_lf_freq_hz: 0.7
+  dTb_hf_amp_frac: 0
+  dTb_hf_freq_hz: 0
+  dTb_noise_amp_frac: 0
+  dTb_noise_bw_hz: 0
+  dkm_bound_n_m_v: 0.19
+  dkm_bias_frac: 0
+  dkm_lf_amp_frac: 1.0
+  dkm_lf_freq_hz: 0.05
+  dkm_hf_amp_frac: 0
+  dkm_hf_freq_hz: 0
+  dkm_noise_amp_frac: 0
+  dkm_noise_bw_hz: 0
+  seed: 1
+  sensor_seed: 101
+  sensor_y_noise_m: 2.0e-6
+  sensor_y_res_m: 1.0e-6
+  sensor_y_delay_s: 0
+  sensor_force_noise_n: 10.0
+  sensor_force_res_n: 1.0
+  sensor_force_delay_s: 0
+  sensor_omega_noise_rad_s: 0.01
+  sensor_omega_res_rad_s: 0.001
+  sensor_omega_delay_s: 0
+  sensor_p_noise_pa: 2.0e3
+  sensor_p_res_pa: 1.0e2
+  sensor_p_delay_s: 0
+  y0_frac: 0.5

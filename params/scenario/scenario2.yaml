@@ -1,0 +1,86 @@
+# Scenario 2 of the paper ('low- and high-frequency uncertainty'): per channel 0.5 bound low-frequency
+# sine + 0.3 bound high-frequency sine (15-50 Hz) + 0.2 bound band-limited random part (200 Hz).
+# Same bounds as Scenario 1 (the sum never exceeds them). docs/plant.md §6.
+schema: scenario
+name: scenario2
+description: "Low- and high-frequency uncertainty plus broadband random part (paper Scenario 2), sensor noise"
+values:
+  dFf_bound_n: 280
+  dFf_bias_frac: 0
+  dFf_lf_amp_frac: 0.5
+  dFf_lf_freq_hz: 0.5
+  dFf_hf_amp_frac: 0.3
+  dFf_hf_freq_hz: 40.0
+  dFf_noise_amp_frac: 0.2
+  dFf_noise_bw_hz: 200.0
+  dF_bound_n: 100
+  dF_bias_frac: 0
+  dF_lf_amp_frac: 0.5
+  dF_lf_freq_hz: 0.3
+  dF_hf_amp_frac: 0.3
+  dF_hf_freq_hz: 25.0
+  dF_noise_amp_frac: 0.2
+  dF_noise_bw_hz: 200.0
+  dQc1_bound_m3_s: 1e-06
+  dQc1_bias_frac: 0
+  dQc1_lf_amp_frac: 0.5
+  dQc1_lf_freq_hz: 0.2
+  dQc1_hf_amp_frac: 0.3
+  dQc1_hf_freq_hz: 30.0
+  dQc1_noise_amp_frac: 0.2
+  dQc1_noise_bw_hz: 200.0
+  dQc2_bound_m3_s: 1e-06
+  dQc2_bias_frac: 0
+  dQc2_lf_amp_frac: 0.5
+  dQc2_lf_freq_hz: 0.25
+  dQc2_hf_amp_frac: 0.3
+  dQc2_hf_freq_hz: 35.0
+  dQc2_noise_amp_frac: 0.2
+  dQc2_noise_bw_hz: 200.0
+  ddq_bound_m3_s: 1e-05
+  ddq_bias_frac: 0
+  ddq_lf_amp_frac: 0.5
+  ddq_lf_freq_hz: 0.4
+  ddq_hf_amp_frac: 0.3
+  ddq_hf_freq_hz: 50.0
+  ddq_noise_amp_frac: 0.2
+  ddq_noise_bw_hz: 200.0
+  dQ_bound_m3_s: 5e-06
+  dQ_bias_frac: 0
+  dQ_lf_amp_frac: 0.5
+  dQ_lf_freq_hz: 0.1
+  dQ_hf_amp_frac: 0.3
+  dQ_hf_freq_hz: 20.0
+  dQ_noise_amp_frac: 0.2
+  dQ_noise_bw_hz: 200.0
+  dTb_bound_n_m: 5
+  dTb_bias_frac: 0
+  dTb_lf_amp_frac: 0.5
+  dTb_lf_freq_hz: 0.7
+  dTb_hf_amp_frac: 0.3
+  dTb_hf_freq_hz: 45.0
+  dTb_noise_amp_frac: 0.2
+  dTb_noise_bw_hz: 200.0
+  dkm_bound_n_m_v: 0.19
+  dkm_bias_frac: 0
+  dkm_lf_amp_frac: 0.5
+  dkm_lf_freq_hz: 0.05
+  dkm_hf_amp_frac: 0.3
+  dkm_hf_freq_hz: 15.0
+  dkm_noise_amp_frac: 0.2
+  dkm_noise_bw_hz: 200.0
+  seed: 2
+  sensor_seed: 202
+  sensor_y_noise_m: 5.0e-6
+  sensor_y_res_m: 1.0e-6
+  sensor_y_delay_s: 0
+  sensor_force_noise_n: 30.0
+  sensor_force_res_n: 1.0
+  sensor_force_delay_s: 0
+  sensor_omega_noise_rad_s: 0.03
+  sensor_omega_res_rad_s: 0.001
+  sensor_omega_delay_s: 0
+  sensor_p_noise_pa: 5.0e3
+  sensor_p_res_pa: 1.0e2
+  sensor_p_delay_s: 0
+  y0_frac: 0.5

@@ -1,0 +1,137 @@
+// vsv::plant::Simulator — the EHA plant the harness drives one control tick at a time.
+//
+// Integration: SUNDIALS CVODE (6.x), BDF, Newton iteration, dense direct linear solver with the
+// analytic Jacobian of eha_model.hpp, per-state absolute tolerances. Each advance_to(t, u)
+// holds u constant (zero-order hold) and integrates to exactly t (CVodeSetStopTime), so a
+// tick never integrates past the next command.
+//
+// Physical limits:
+//  - u is clamped to ±u_max_v (drive saturation; counted in Health::saturated_ticks).
+//  - End stops at y = 0 and y = l: CVODE root-finding stops the step at the contact (no
+//    tunnelling), the impact is plastic (ẏ := 0) and the rod is "held" until the net force
+//    reverses (a second root function), then released. Health counts contacts.
+//  - Pressures: boost circuit with anti-cavitation check valves and cross-port relief valves
+//    are part of the model; P < p_vapour_pa is counted as cavitation (warning), P <= 0 or
+//    P > burst_pressure_pa or |ω| > omega_max_rad_s is divergence (fatal).
+//
+// Errors never produce NaN: a non-finite u, a non-increasing t, a CVODE failure or a state
+// leaving physical bounds returns a non-Ok AdvanceStatus and sets Health::ok = false with a
+// message; the fault is sticky (later calls return AdvanceStatus::Faulted) and state() keeps
+// the last good (finite) state. Construction errors (bad parameters, SUNDIALS set-up) throw
+// std::runtime_error naming the SUNDIALS function and its return code.
+//
+// Thread safety: one Simulator per thread; instances are independent. Not copyable (owns CVODE
+// memory), movable.
+// Cost: a few CVODE steps per 1 kHz tick (see plant_sim/bench, docs/plant.md §7).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "vsv/plant/eha_model.hpp"
+#include "vsv/plant/params.hpp"
+#include "vsv/plant/uncertainty.hpp"
+
+namespace vsv {
+namespace plant {
+
+struct State {
+  double y_m = 0, ydot_m_s = 0, p1_pa = 0, p2_pa = 0, omega_rad_s = 0;
+};
+
+/// What the actuator's sensors report (noise, resolution and delay per ScenarioParams).
+struct Sensors {
+  double y_m = 0;
+  double force_n = 0;  ///< S1 P1 - S2 P2 (pressure-difference force)
+  double omega_rad_s = 0;
+  double p1_pa = 0, p2_pa = 0;
+};
+
+struct SimOptions {
+  double rtol = 1e-8;               ///< CVODE relative tolerance
+  double atol_y_m = 1e-10;          ///< absolute tolerances per state
+  double atol_ydot_m_s = 1e-8;
+  double atol_p_pa = 1e-2;
+  double atol_omega_rad_s = 1e-8;
+  long max_steps_per_tick = 100000; ///< CVodeSetMaxNumSteps
+  int max_order = 5;                ///< CVodeSetMaxOrd (1..5)
+  bool stab_lim_det = true;         ///< CVodeSetStabLimDet (BDF order >= 3 near the oil mode)
+  double y0_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: scenario y0_frac * l
+  double t0_s = 0.0;
+  bool use_initial_state = false;   ///< true: start from initial_state instead of rest
+  State initial_state{};            ///< checked: y in [0, l], P > 0, all finite
+};
+
+enum class AdvanceStatus : int {
+  Ok = 0,
+  InvalidInput = 1,   ///< u not finite
+  InvalidTime = 2,    ///< t not finite or t < time_s()
+  SolverFailure = 3,  ///< CVODE returned an error
+  Diverged = 4,       ///< state left the physical bounds
+  Faulted = 5,        ///< an earlier call failed; the simulator no longer advances
+};
+const char* to_string(AdvanceStatus s);
+
+struct Health {
+  bool ok = true;
+  std::string message;              ///< empty when ok; otherwise what failed, where and when
+  AdvanceStatus fault = AdvanceStatus::Ok;
+  RodMode mode = RodMode::Free;     ///< currently held at a stop?
+  std::uint64_t end_stop_contacts = 0;
+  double time_at_stop_s = 0;
+  std::uint64_t cavitation_ticks = 0;   ///< ticks ending with P1 or P2 < p_vapour_pa
+  std::uint64_t check_valve_ticks = 0;  ///< ticks ending with a check valve open
+  std::uint64_t relief_ticks = 0;       ///< ticks ending with a relief valve open
+  std::uint64_t saturated_ticks = 0;    ///< ticks whose command exceeded ±u_max_v
+  double min_pressure_pa = std::numeric_limits<double>::infinity();
+  double max_pressure_pa = 0;
+};
+
+struct SolverStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, lin_setups = 0;
+  long err_test_fails = 0, nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
+  long reinits = 0;   ///< CVodeReInit calls (one per end-stop event)
+  long ticks = 0;     ///< successful advance_to calls
+  int last_order = 0;
+  double last_step_s = 0;
+};
+
+class Simulator {
+ public:
+  Simulator(const PlantParams& plant, const ScenarioParams& scenario, const SimOptions& opt = {});
+  ~Simulator();
+  Simulator(Simulator&&) noexcept;
+  Simulator& operator=(Simulator&&) noexcept;
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Integrate from time_s() to t_s with the command u_v held. t_s == time_s() is a no-op.
+  AdvanceStatus advance_to(double t_s, double u_v);
+
+  double time_s() const;
+  State state() const;
+  /// Sample the sensors now (draws noise; delayed values are interpolated linearly between the
+  /// states at the ends of past ticks; before t0 the initial state is reported).
+  Sensors sensors();
+  /// Noise-free sensor values now.
+  Sensors true_sensors() const;
+  double vane_angle_rad() const;
+  double load_force_n() const;        ///< F̄f(y) + ΔFf(t): total load on the rod now
+  double applied_voltage_v() const;   ///< the (saturated) voltage of the last tick
+  Disturbances disturbances() const;  ///< uncertainty channels now
+  Health health() const;
+  SolverStats stats() const;
+  const PlantParams& plant() const;
+  const ScenarioParams& scenario() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace plant
+}  // namespace vsv

@@ -1,0 +1,53 @@
+// Deterministic, bounded uncertainty signals for the eight channels (ScenarioParams).
+//
+// Each channel is a pure function of t (evaluable at any t, in any order, as CVODE needs):
+//   s(t) = bound * ( bias + a_lf sin(2π f_lf t + φ_lf) + a_hf sin(2π f_hf t + φ_hf) + a_n n(t) )
+// with φ from the seed and n(t) a uniform cubic B-spline through knot values uniform in [-1, 1],
+// knots every 1/(2 bw) s, each knot value a counter-based hash (splitmix64) of (seed, channel,
+// knot index). B-splines are convex combinations of their knots, so |n| <= 1 and, with
+// |bias| + a_lf + a_hf + a_n <= 1 (checked when loading), |s| <= bound by construction.
+// n is C2 (smooth for the integrator), costs O(1) per evaluation, and the same seed gives
+// bit-identical values on every platform with IEEE doubles (no library distributions).
+// Thread safety: const methods are safe from any thread.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "vsv/plant/eha_model.hpp"
+#include "vsv/plant/params.hpp"
+
+namespace vsv {
+namespace plant {
+
+/// splitmix64 (Steele, Lea, Flood 2014): the hash used for every seeded quantity.
+std::uint64_t splitmix64(std::uint64_t x);
+/// Map a 64-bit hash to a double uniform in [0, 1) (53 bits).
+double unit_double(std::uint64_t h);
+
+class Uncertainty {
+ public:
+  explicit Uncertainty(const ScenarioParams& s);
+  /// All eight channels at time t.
+  Disturbances at(double t_s) const;
+  /// One channel at time t (in the channel's unit).
+  double channel(int ch, double t_s) const;
+  /// True if every channel is identically zero (nominal).
+  bool all_zero() const { return all_zero_; }
+
+ private:
+  struct Chan {
+    double bound = 0, bias = 0;
+    double a_lf = 0, w_lf = 0, ph_lf = 0;
+    double a_hf = 0, w_hf = 0, ph_hf = 0;
+    double a_n = 0, knot_rate_hz = 0;
+    std::uint64_t key = 0;
+    bool active = false;
+  };
+  double eval(const Chan& c, double t_s) const;
+  std::array<Chan, kNumChannels> ch_{};
+  bool all_zero_ = true;
+};
+
+}  // namespace plant
+}  // namespace vsv

@@ -1,0 +1,506 @@
+/* -----------------------------------------------------------------------------
+ * EHA plant for variable stator vanes, integrated with CVODE (SUNDIALS 6.x).
+ *
+ * Problem (Sun et al. 2024, eqs. 1-5, with the additions of docs/plant.md):
+ *   x = [y, ẏ, P1, P2, ω]
+ *   ẏ  = v
+ *   v̇  = ( S1 P1 - S2 P2 - Bp v - F̄f(y) - ΔFf(t) - ΔF(t) ) / m
+ *   Ṗ1 = βe/(V0 + S1 y)      ( -S1 v - ΔQc1 + QL + Qcv1(P1) - Qrv(P1,P2) )
+ *   Ṗ2 = βe/(V0 + S2 (l-y))  (  S2 v + ΔQc2 - QL + Qcv2(P2) + Qrv(P1,P2) )
+ *   ω̇  = ( (k̄m + Δkm(t)) u - ΔTb(t) - Bm ω - c kq (P1 - P2) ) / Ja
+ *   QL = kq ω + Δdq(t) + ΔQ(t)
+ * on t in [t_k, t_k+1] with u = sat(u_k, ±u_max) held (zero-order hold), for every control tick.
+ * The RHS and the analytic Jacobian are in eha_model.cpp (pure functions); here they are
+ * wrapped as CVODE callbacks.
+ *
+ * End stops (hybrid): in Free mode two root functions g0 = y (direction -1) and g1 = l - y
+ * (direction -1) stop the integration at contact; the impact is plastic (v := 0) and the rod
+ * is Held (ẏ = v̇ = 0) while the net force presses it on the stop. In Held mode the root
+ * g0 = ±(S1 P1 - S2 P2 - F̄f - ΔFf - ΔF) (direction +1) releases it. Each switch is a
+ * CVodeReInit at the event time.
+ *
+ * Method: BDF (variable order <= max_order, default 5, stability-limit detection on), Newton
+ * iteration, SUNDIALS dense linear solver with the analytic Jacobian, relative tolerance rtol
+ * and per-state absolute tolerances atol = [atol_y, atol_ydot, atol_p, atol_p, atol_omega]
+ * (SimOptions; defaults 1e-8 and [1e-10 m, 1e-8 m/s, 1e-2 Pa, 1e-2 Pa, 1e-8 rad/s]).
+ * CVodeSetStopTime(t_k+1) before every tick: the solver never steps past the next command.
+ * -------------------------------------------------------------------------- */
+#include "vsv/plant/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sundials_raii.hpp"
+
+namespace vsv {
+namespace plant {
+
+const char* to_string(AdvanceStatus s) {
+  switch (s) {
+    case AdvanceStatus::Ok: return "ok";
+    case AdvanceStatus::InvalidInput: return "invalid input";
+    case AdvanceStatus::InvalidTime: return "invalid time";
+    case AdvanceStatus::SolverFailure: return "solver failure";
+    case AdvanceStatus::Diverged: return "diverged";
+    case AdvanceStatus::Faulted: return "faulted";
+  }
+  return "?";
+}
+
+struct Simulator::Impl {
+  PlantParams p;
+  ScenarioParams sc;
+  SimOptions opt;
+  Uncertainty unc;
+
+  // SUNDIALS objects, in construction order (destroyed in reverse: CVODE memory first).
+  sun::Context ctx;
+  sun::Vector y;
+  sun::Vector abstol;
+  sun::DenseMatrix a;
+  sun::DenseSolver ls;
+  sun::CvodeMem cv;
+
+  RodMode mode = RodMode::Free;
+  double u_applied_v = 0.0;  // read by the callbacks
+  double t_s = 0.0;
+  Health health;
+  SolverStats base;          // counters accumulated before the last CVodeReInit
+  std::string last_cvode_msg;
+
+  // Sensors: states at the ends of past ticks (for delays), noise engine.
+  struct Sample {
+    double t;
+    Sensors s;
+  };
+  std::deque<Sample> history;
+  double max_delay_s = 0.0;
+  std::mt19937_64 rng;
+  bool have_spare = false;
+  double spare = 0.0;
+
+  Impl(const PlantParams& pp, const ScenarioParams& ss, const SimOptions& oo)
+      : p(pp), sc(ss), opt(oo), unc(ss), y(kNumStates, ctx.get()), abstol(kNumStates, ctx.get()),
+        a(kNumStates, ctx.get()), ls(y.get(), a.get(), ctx.get()), cv(ctx.get()), rng(ss.sensor_seed) {}
+
+  // ---- CVODE callbacks ---------------------------------------------------------------
+  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const double* x = N_VGetArrayPointer(yv);
+    double* dx = N_VGetArrayPointer(ydot);
+    const Disturbances d = self->unc.at(t);
+    if (!eha_rhs(self->p, self->mode, self->u_applied_v, d, x, dx)) return 1;  // recoverable
+    for (int i = 0; i < kNumStates; ++i)
+      if (!std::isfinite(dx[i])) return 1;
+    return 0;
+  }
+
+  static int jac(realtype t, N_Vector yv, N_Vector /*fy*/, SUNMatrix jm, void* user, N_Vector, N_Vector,
+                 N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    const double* x = N_VGetArrayPointer(yv);
+    const Disturbances d = self->unc.at(t);
+    double j[kNumStates][kNumStates];
+    if (!eha_jacobian(self->p, self->mode, self->u_applied_v, d, x, j)) return 1;
+    for (int c = 0; c < kNumStates; ++c) {
+      double* col = SUNDenseMatrix_Column(jm, c);
+      for (int r = 0; r < kNumStates; ++r) col[r] = j[r][c];
+    }
+    return 0;
+  }
+
+  static int roots(realtype t, N_Vector yv, realtype* g, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const double* x = N_VGetArrayPointer(yv);
+    switch (self->mode) {
+      case RodMode::Free:
+        g[0] = x[kY];
+        g[1] = self->p.l_m - x[kY];
+        break;
+      case RodMode::HeldLow:
+        g[0] = net_force_at_rest_n(self->p, x, self->unc.at(t));
+        g[1] = 1.0;
+        break;
+      case RodMode::HeldHigh:
+        g[0] = -net_force_at_rest_n(self->p, x, self->unc.at(t));
+        g[1] = 1.0;
+        break;
+    }
+    return 0;
+  }
+
+  static void err_handler(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    std::ostringstream os;
+    os << module << "/" << function << " (code " << code << "): " << msg;
+    self->last_cvode_msg = os.str();
+  }
+
+  // ---- set-up ------------------------------------------------------------------------
+  void set_root_directions() {
+    int dir[2];
+    if (mode == RodMode::Free) {
+      dir[0] = -1;
+      dir[1] = -1;
+    } else {
+      dir[0] = 1;
+      dir[1] = 0;
+    }
+    sun::check(CVodeSetRootDirection(cv.get(), dir), "CVodeSetRootDirection");
+  }
+
+  void init(const State& s0) {
+    double* x = y.data();
+    x[kY] = s0.y_m;
+    x[kYdot] = s0.ydot_m_s;
+    x[kP1] = s0.p1_pa;
+    x[kP2] = s0.p2_pa;
+    x[kOmega] = s0.omega_rad_s;
+    double* at = abstol.data();
+    at[kY] = opt.atol_y_m;
+    at[kYdot] = opt.atol_ydot_m_s;
+    at[kP1] = opt.atol_p_pa;
+    at[kP2] = opt.atol_p_pa;
+    at[kOmega] = opt.atol_omega_rad_s;
+    void* m = cv.get();
+    sun::check(CVodeInit(m, &Impl::rhs, t_s, y.get()), "CVodeInit");
+    sun::check(CVodeSetErrHandlerFn(m, &Impl::err_handler, this), "CVodeSetErrHandlerFn");
+    sun::check(CVodeSetUserData(m, this), "CVodeSetUserData");
+    sun::check(CVodeSVtolerances(m, opt.rtol, abstol.get()), "CVodeSVtolerances");
+    sun::check(CVodeSetLinearSolver(m, ls.get(), a.get()), "CVodeSetLinearSolver");
+    sun::check(CVodeSetJacFn(m, &Impl::jac), "CVodeSetJacFn");
+    sun::check(CVodeSetMaxNumSteps(m, opt.max_steps_per_tick), "CVodeSetMaxNumSteps");
+    sun::check(CVodeSetMaxOrd(m, opt.max_order), "CVodeSetMaxOrd");
+    sun::check(CVodeSetStabLimDet(m, opt.stab_lim_det ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
+    sun::check(CVodeRootInit(m, 2, &Impl::roots), "CVodeRootInit");
+    sun::check(CVodeSetNoInactiveRootWarn(m), "CVodeSetNoInactiveRootWarn");
+    set_root_directions();
+  }
+
+  void reinit_at(double t) {
+    accumulate_stats();
+    sun::check(CVodeReInit(cv.get(), t, y.get()), "CVodeReInit");
+    set_root_directions();
+    ++base.reinits;
+  }
+
+  SolverStats current_stats() const {
+    SolverStats s;
+    void* m = cv.get();
+    long v = 0;
+    if (CVodeGetNumSteps(m, &v) >= 0) s.steps = v;
+    if (CVodeGetNumRhsEvals(m, &v) >= 0) s.rhs_evals = v;
+    if (CVodeGetNumJacEvals(m, &v) >= 0) s.jac_evals = v;
+    if (CVodeGetNumLinSolvSetups(m, &v) >= 0) s.lin_setups = v;
+    if (CVodeGetNumErrTestFails(m, &v) >= 0) s.err_test_fails = v;
+    if (CVodeGetNumNonlinSolvIters(m, &v) >= 0) s.nonlin_iters = v;
+    if (CVodeGetNumNonlinSolvConvFails(m, &v) >= 0) s.nonlin_conv_fails = v;
+    if (CVodeGetNumGEvals(m, &v) >= 0) s.root_evals = v;
+    int q = 0;
+    if (CVodeGetLastOrder(m, &q) >= 0) s.last_order = q;
+    double h = 0;
+    if (CVodeGetLastStep(m, &h) >= 0) s.last_step_s = h;
+    return s;
+  }
+
+  void accumulate_stats() {
+    const SolverStats c = current_stats();
+    base.steps += c.steps;
+    base.rhs_evals += c.rhs_evals;
+    base.jac_evals += c.jac_evals;
+    base.lin_setups += c.lin_setups;
+    base.err_test_fails += c.err_test_fails;
+    base.nonlin_iters += c.nonlin_iters;
+    base.nonlin_conv_fails += c.nonlin_conv_fails;
+    base.root_evals += c.root_evals;
+  }
+
+  State state() const {
+    const double* x = y.data();
+    State s;
+    s.y_m = x[kY];
+    s.ydot_m_s = x[kYdot];
+    s.p1_pa = x[kP1];
+    s.p2_pa = x[kP2];
+    s.omega_rad_s = x[kOmega];
+    return s;
+  }
+
+  Sensors true_sensors() const {
+    const double* x = y.data();
+    Sensors s;
+    s.y_m = x[kY];
+    s.force_n = p.S1_m2 * x[kP1] - p.S2_m2 * x[kP2];
+    s.omega_rad_s = x[kOmega];
+    s.p1_pa = x[kP1];
+    s.p2_pa = x[kP2];
+    return s;
+  }
+
+  void record_sample() {
+    history.push_back({t_s, true_sensors()});
+    // Keep one sample older than the largest delay.
+    while (history.size() > 2 && history[1].t < t_s - max_delay_s) history.pop_front();
+  }
+
+  // Linear interpolation in the tick-end history at time t (clamped to the first sample).
+  double delayed(double delay_s, double Sensors::*field) const {
+    const Sensors now = true_sensors();
+    if (delay_s <= 0.0 || history.empty()) return now.*field;
+    const double tq = t_s - delay_s;
+    if (tq <= history.front().t) return history.front().s.*field;
+    for (std::size_t i = history.size(); i-- > 1;) {
+      const Sample& a0 = history[i - 1];
+      const Sample& a1 = history[i];
+      if (tq >= a0.t) {
+        const double w = (a1.t > a0.t) ? (tq - a0.t) / (a1.t - a0.t) : 1.0;
+        return a0.s.*field + w * (a1.s.*field - a0.s.*field);
+      }
+    }
+    return history.front().s.*field;
+  }
+
+  // Standard normal by Box-Muller on the raw 64-bit engine output (no library distribution).
+  double gauss() {
+    if (have_spare) {
+      have_spare = false;
+      return spare;
+    }
+    double u1 = 0.0;
+    do {
+      u1 = unit_double(rng());
+    } while (u1 <= 0.0);
+    const double u2 = unit_double(rng());
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    const double th = 6.283185307179586476925286766559 * u2;
+    spare = r * std::sin(th);
+    have_spare = true;
+    return r * std::cos(th);
+  }
+
+  double measure(double value, const SensorChannelParams& c) {
+    const double n = std::clamp(gauss(), -4.0, 4.0);  // always drawn: same stream for any config
+    double v = value + c.noise_std * n;
+    if (c.resolution > 0.0) v = c.resolution * std::round(v / c.resolution);
+    return v;
+  }
+
+  AdvanceStatus fail(AdvanceStatus st, const std::string& msg) {
+    health.ok = false;
+    health.fault = st;
+    health.message = msg;
+    return st;
+  }
+
+  std::string where(double t) const {
+    std::ostringstream os;
+    os.precision(9);
+    os << " at t=" << t << " s (plant '" << p.name << "', scenario '" << sc.name << "')";
+    return os.str();
+  }
+
+  void on_impact(double t, bool low) {
+    double* x = y.data();
+    x[kY] = low ? 0.0 : p.l_m;
+    x[kYdot] = 0.0;
+    const double f = net_force_at_rest_n(p, x, unc.at(t));
+    const bool pressing = low ? (f <= 0.0) : (f >= 0.0);
+    mode = pressing ? (low ? RodMode::HeldLow : RodMode::HeldHigh) : RodMode::Free;
+    ++health.end_stop_contacts;
+    reinit_at(t);
+  }
+
+  AdvanceStatus advance(double t_end, double u) {
+    if (!health.ok) return AdvanceStatus::Faulted;
+    if (!std::isfinite(t_end) || t_end < t_s) {
+      std::ostringstream os;
+      os << "advance_to: time " << t_end << " s is not finite or before the current time " << t_s << " s";
+      return fail(AdvanceStatus::InvalidTime, os.str() + where(t_s));
+    }
+    if (!std::isfinite(u)) {
+      std::ostringstream os;
+      os << "advance_to: command u_v = " << u << " is not finite";
+      return fail(AdvanceStatus::InvalidInput, os.str() + where(t_s));
+    }
+    if (t_end == t_s) return AdvanceStatus::Ok;
+    if (std::fabs(u) > p.u_max_v) ++health.saturated_ticks;
+    u_applied_v = std::clamp(u, -p.u_max_v, p.u_max_v);
+
+    double backup[kNumStates];
+    std::copy(y.data(), y.data() + kNumStates, backup);
+    const RodMode mode_before = mode;
+    const double t_before = t_s;
+    auto restore = [&]() {
+      std::copy(backup, backup + kNumStates, y.data());
+      mode = mode_before;
+      t_s = t_before;
+    };
+
+    sun::check(CVodeSetStopTime(cv.get(), t_end), "CVodeSetStopTime");
+    double t_cur = t_s;
+    int guard = 0;
+    while (t_cur < t_end) {
+      const RodMode m_now = mode;
+      double tret = t_cur;
+      const int rc = CVode(cv.get(), t_end, y.get(), &tret, CV_NORMAL);
+      if (rc < 0) {
+        std::ostringstream os;
+        os << "CVode failed with return code " << rc << " (" << CVodeGetReturnFlagName(rc) << "): "
+           << last_cvode_msg;
+        const std::string msg = os.str() + where(tret);
+        restore();
+        return fail(AdvanceStatus::SolverFailure, msg);
+      }
+      if (m_now != RodMode::Free) health.time_at_stop_s += tret - t_cur;
+      t_cur = tret;
+      if (rc == CV_ROOT_RETURN) {
+        int found[2] = {0, 0};
+        sun::check(CVodeGetRootInfo(cv.get(), found), "CVodeGetRootInfo");
+        if (m_now == RodMode::Free) {
+          if (found[0] != 0) on_impact(t_cur, true);
+          else if (found[1] != 0) on_impact(t_cur, false);
+        } else if (found[0] != 0) {
+          mode = RodMode::Free;  // net force reversed: release
+          reinit_at(t_cur);
+        }
+        if (++guard > 10000) {
+          const std::string msg = "end-stop events do not settle (chattering)" + where(t_cur);
+          restore();
+          return fail(AdvanceStatus::SolverFailure, msg);
+        }
+        if (t_cur >= t_end) break;
+        sun::check(CVodeSetStopTime(cv.get(), t_end), "CVodeSetStopTime");
+        continue;
+      }
+      // CV_SUCCESS or CV_TSTOP_RETURN: tret == t_end.
+      t_cur = t_end;
+    }
+    t_s = t_end;
+
+    // Physical bounds and health.
+    double* x = y.data();
+    std::ostringstream bad;
+    bad.precision(6);
+    for (int i = 0; i < kNumStates; ++i)
+      if (!std::isfinite(x[i])) bad << "state " << i << " is not finite; ";
+    const double pmin = std::min(x[kP1], x[kP2]);
+    const double pmax = std::max(x[kP1], x[kP2]);
+    if (pmin <= 0.0) bad << "absolute pressure " << pmin << " Pa <= 0 (cavitation beyond the boost circuit); ";
+    if (pmax > p.burst_pressure_pa) bad << "pressure " << pmax << " Pa exceeds burst_pressure_pa; ";
+    if (std::fabs(x[kOmega]) > p.omega_max_rad_s) bad << "motor speed " << x[kOmega] << " rad/s exceeds omega_max_rad_s; ";
+    const double tol_y = 1e-9 * p.l_m + 10.0 * opt.atol_y_m;
+    if (x[kY] < -tol_y || x[kY] > p.l_m + tol_y) bad << "rod position " << x[kY] << " m outside the stroke; ";
+    const std::string b = bad.str();
+    if (!b.empty()) {
+      const std::string msg = "diverged: " + b.substr(0, b.size() - 2) + where(t_s);
+      restore();
+      return fail(AdvanceStatus::Diverged, msg);
+    }
+    // Tiny root-location overshoot is clipped onto the stroke.
+    x[kY] = std::clamp(x[kY], 0.0, p.l_m);
+    if (pmin < p.p_vapour_pa) ++health.cavitation_ticks;
+    const ValveFlows q = valve_flows(p, x[kP1], x[kP2]);
+    if (q.check1_m3_s > 0.0 || q.check2_m3_s > 0.0) ++health.check_valve_ticks;
+    if (q.relief_m3_s != 0.0) ++health.relief_ticks;
+    health.min_pressure_pa = std::min(health.min_pressure_pa, pmin);
+    health.max_pressure_pa = std::max(health.max_pressure_pa, pmax);
+    health.mode = mode;
+    ++base.ticks;
+    record_sample();
+    return AdvanceStatus::Ok;
+  }
+};
+
+Simulator::Simulator(const PlantParams& plant, const ScenarioParams& scenario, const SimOptions& opt)
+    : impl_(std::make_unique<Impl>(plant, scenario, opt)) {
+  Impl& s = *impl_;
+  if (!(opt.rtol > 0.0) || !(opt.atol_y_m > 0.0) || !(opt.atol_ydot_m_s > 0.0) || !(opt.atol_p_pa > 0.0) ||
+      !(opt.atol_omega_rad_s > 0.0)) {
+    throw std::runtime_error("SimOptions: tolerances must be positive");
+  }
+  if (opt.max_order < 1 || opt.max_order > 5) throw std::runtime_error("SimOptions: max_order must be in 1..5");
+  if (!std::isfinite(opt.t0_s)) throw std::runtime_error("SimOptions: t0_s must be finite");
+  s.t_s = opt.t0_s;
+  State s0;
+  if (opt.use_initial_state) {
+    s0 = opt.initial_state;
+  } else {
+    s0.y_m = std::isfinite(opt.y0_m) ? opt.y0_m : scenario.y0_frac * plant.l_m;
+    // At rest: chamber 2 at the charge pressure, chamber 1 balances the load.
+    s0.p2_pa = plant.p_charge_pa;
+    double x[kNumStates] = {s0.y_m, 0.0, 0.0, s0.p2_pa, 0.0};
+    const Disturbances d = s.unc.at(opt.t0_s);
+    const double f = linkage(plant, s0.y_m).load_force_n + d.dFf_n + d.dF_n;
+    x[kP1] = (f + plant.S2_m2 * s0.p2_pa) / plant.S1_m2;
+    s0.p1_pa = x[kP1];
+  }
+  if (!(s0.y_m >= 0.0 && s0.y_m <= plant.l_m) || !std::isfinite(s0.ydot_m_s) || !(s0.p1_pa > 0.0) ||
+      !(s0.p2_pa > 0.0) || !std::isfinite(s0.omega_rad_s) || !std::isfinite(s0.p1_pa) ||
+      !std::isfinite(s0.p2_pa)) {
+    throw std::runtime_error("Simulator: initial state outside the physical bounds (y in [0, l], P > 0, finite)");
+  }
+  s.max_delay_s = std::max({scenario.sensor_y.delay_s, scenario.sensor_force.delay_s,
+                            scenario.sensor_omega.delay_s, scenario.sensor_p.delay_s});
+  s.init(s0);
+  s.record_sample();
+}
+
+Simulator::~Simulator() = default;
+Simulator::Simulator(Simulator&&) noexcept = default;
+Simulator& Simulator::operator=(Simulator&&) noexcept = default;
+
+AdvanceStatus Simulator::advance_to(double t_s, double u_v) {
+  try {
+    return impl_->advance(t_s, u_v);
+  } catch (const std::exception& e) {
+    return impl_->fail(AdvanceStatus::SolverFailure, std::string(e.what()) + impl_->where(impl_->t_s));
+  }
+}
+
+double Simulator::time_s() const { return impl_->t_s; }
+State Simulator::state() const { return impl_->state(); }
+
+Sensors Simulator::sensors() {
+  Impl& s = *impl_;
+  const ScenarioParams& c = s.sc;
+  Sensors out;
+  out.y_m = s.measure(s.delayed(c.sensor_y.delay_s, &Sensors::y_m), c.sensor_y);
+  out.force_n = s.measure(s.delayed(c.sensor_force.delay_s, &Sensors::force_n), c.sensor_force);
+  out.omega_rad_s = s.measure(s.delayed(c.sensor_omega.delay_s, &Sensors::omega_rad_s), c.sensor_omega);
+  out.p1_pa = s.measure(s.delayed(c.sensor_p.delay_s, &Sensors::p1_pa), c.sensor_p);
+  out.p2_pa = s.measure(s.delayed(c.sensor_p.delay_s, &Sensors::p2_pa), c.sensor_p);
+  return out;
+}
+
+Sensors Simulator::true_sensors() const { return impl_->true_sensors(); }
+double Simulator::vane_angle_rad() const { return linkage(impl_->p, impl_->y.data()[kY]).vane_angle_rad; }
+double Simulator::load_force_n() const {
+  return linkage(impl_->p, impl_->y.data()[kY]).load_force_n + impl_->unc.at(impl_->t_s).dFf_n;
+}
+double Simulator::applied_voltage_v() const { return impl_->u_applied_v; }
+Disturbances Simulator::disturbances() const { return impl_->unc.at(impl_->t_s); }
+Health Simulator::health() const { return impl_->health; }
+
+SolverStats Simulator::stats() const {
+  const Impl& s = *impl_;
+  SolverStats c = s.current_stats();
+  SolverStats out = s.base;
+  out.steps += c.steps;
+  out.rhs_evals += c.rhs_evals;
+  out.jac_evals += c.jac_evals;
+  out.lin_setups += c.lin_setups;
+  out.err_test_fails += c.err_test_fails;
+  out.nonlin_iters += c.nonlin_iters;
+  out.nonlin_conv_fails += c.nonlin_conv_fails;
+  out.root_evals += c.root_evals;
+  out.last_order = c.last_order;
+  out.last_step_s = c.last_step_s;
+  return out;
+}
+
+const PlantParams& Simulator::plant() const { return impl_->p; }
+const ScenarioParams& Simulator::scenario() const { return impl_->sc; }
+
+}  // namespace plant
+}  // namespace vsv
