@@ -1,0 +1,207 @@
+/**
+ * @file vsv_codec.h
+ * @brief Physical-units codec of the VSV-EHA frame protocol (on top of the cantools code).
+ *
+ * The DBC firmware/codec/vsv_eha.dbc is the single source of truth of every frame; the bit
+ * layout is done by code generated from it (tools/gen_codec.sh, checked in under
+ * firmware/codec/gen/). This module adds what the generated code does not do: SI units in
+ * float, saturation with a flag, range checks on decode, and the E2E bytes (vsv_e2e.h).
+ * docs/can-protocol.md has the tables; in short (Intel byte order, all frames dlc 8):
+ *
+ * | id    | frame      | from -> to            | content                                    |
+ * |-------|------------|-----------------------|--------------------------------------------|
+ * | 0x0A0 | VSV_CMD    | VSV_CTRL -> EHA       | tick, drive enable, voltage                |
+ * | 0x0A1 | EHA_POS    | EHA -> VSV_CTRL       | tick, sensor fault, rod position           |
+ * | 0x0A2 | EHA_FORCE  | EHA -> VSV_CTRL       | tick, sensor fault, S1*P1 - S2*P2          |
+ * | 0x0A3 | EHA_SPEED  | EHA -> VSV_CTRL       | tick, sensor fault, motor speed            |
+ * | 0x0A4 | EHA_PRESS  | EHA -> FADEC,VSV_CTRL | tick, sensor fault, P1, P2 (monitoring)    |
+ * | 0x0B0 | FADEC_DMD  | FADEC -> VSV_CTRL     | mode request, rod-position demand          |
+ * | 0x0C0 | VSV_STATUS | VSV_CTRL -> FADEC,EHA | tick, mode, 32-bit status word             |
+ *
+ * Every frame: data[0] = CRC-8, data[1] bits 0..3 = alive counter (vsv_e2e.h), data ID
+ * 0xE000 | id mixed into the CRC.
+ *
+ * Encoding (vsv_codec_encode_*): fills all 8 bytes (reserved bits 0), then E2E-protects the
+ * frame with the caller's transmit counter. A value outside its range [MIN, MAX] below is
+ * saturated to the nearest limit, the frame is written and sent-able, and the function
+ * returns VSV_CODEC_E_SATURATED (never a silent wrap). A NaN value: nothing is written, the
+ * counter does not advance, VSV_CODEC_E_NAN (the caller decides what to send instead; a
+ * sensor interface should send the frame with sensor_fault = 1). Infinities saturate.
+ * Values inside the range are rounded to the nearest LSB; the error is <= 0.75 LSB (the float
+ * product value/LSB is rounded once before the rounding to an integer; no double, no FMA).
+ *
+ * Decoding (vsv_codec_decode_*): checks id and dlc, unpacks, rejects raw values outside the
+ * DBC range (VSV_CODEC_E_RAW_RANGE: e.g. a position above 0.3 m, a mode value with no
+ * meaning); *out is written only on VSV_OK. It does not check CRC or counter: call
+ * vsv_e2e_check first (it is stateful, one vsv_e2e_rx_t per frame type and receiver).
+ * Integer raw values decode to finite floats by construction: no NaN can come out.
+ *
+ * Roles and linking: the functions are split by who uses them into separate objects of the
+ * static library vsv_codec, so an image links only what it calls:
+ *  - controller role (the firmware node): decode EHA_POS/FORCE/SPEED/PRESS and FADEC_DMD,
+ *    encode VSV_CMD and VSV_STATUS (code generated with --node VSV_CTRL);
+ *  - peer role (harness: sensor interface, FADEC, bus monitor; tests): encode the sensor and
+ *    FADEC frames, decode VSV_CMD and VSV_STATUS (code generated for every frame).
+ *
+ * Cost: every function is O(1) (a few dozen instructions plus the CRC, 9 table look-ups).
+ * No heap, no recursion, no double, no libm. Thread safety: re-entrant; the vsv_e2e_tx_t
+ * passed to an encoder must not be shared between contexts. Ownership: caller-owned structs.
+ */
+#ifndef VSV_CODEC_H
+#define VSV_CODEC_H
+
+#include <stdint.h>
+
+#include "vsv/vsv_can_frame.h"
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_e2e.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Identifiers (11-bit; lower = higher bus priority), E2E data IDs, lengths ---------- */
+#define VSV_CODEC_ID_CMD 0x0A0u
+#define VSV_CODEC_ID_POS 0x0A1u
+#define VSV_CODEC_ID_FORCE 0x0A2u
+#define VSV_CODEC_ID_SPEED 0x0A3u
+#define VSV_CODEC_ID_PRESS 0x0A4u
+#define VSV_CODEC_ID_DMD 0x0B0u
+#define VSV_CODEC_ID_STATUS 0x0C0u
+
+/** E2E data ID of a frame = 0xE000 | its identifier (the DBC attribute E2E_DataID). */
+#define VSV_CODEC_DATA_ID(can_id) ((uint16_t)(0xE000u | ((uint16_t)(can_id) & 0x7FFu)))
+#define VSV_CODEC_DLC 8u /**< every frame of the protocol has 8 data bytes */
+
+/* ---- Physical ranges and resolutions (= the DBC's [min|max] and scale) -------------------
+ * Position: 24 bit unsigned, 20 nm/LSB, 0..0.3 m (raw 0..15,000,000; 2^24 would reach
+ *   0.3355 m). Resolution 50x finer than 1 um; float32 carries ~30 nm at 0.3 m anyway.
+ * Force: 24 bit signed, 0.01 N/LSB, +-80 kN (raw +-8,000,000): ~50 kN expected peak
+ *   (35 MPa x ~14 cm^2) with 60 % margin, and a 0.01 N floor far below any sensor noise.
+ * Speed: 24 bit signed, 1e-4 rad/s/LSB, +-800 rad/s (~7,600 rpm; ~500 rad/s expected).
+ * Voltage: 24 bit signed, 0.1 mV/LSB, +-300 V: the 270 V DC bus plus 11 % margin, so a
+ *   drive limit configured up to 300 V is representable; quantisation (0.1 mV) is negligible
+ *   against the law's output, so the SIL sees the float law almost unquantised.
+ * Pressure: 16 bit unsigned, 1 kPa/LSB, 0..50 MPa (monitoring only).
+ * Tick: 16 bit, wraps at 65,536 ticks (65.5 s at 1 ms); only equality/ordering within a few
+ *   ticks is ever needed. */
+#define VSV_CODEC_POS_MIN_M 0.0f
+#define VSV_CODEC_POS_MAX_M 0.3f
+#define VSV_CODEC_POS_LSB_M 2e-8f
+#define VSV_CODEC_FORCE_MIN_N (-80000.0f)
+#define VSV_CODEC_FORCE_MAX_N 80000.0f
+#define VSV_CODEC_FORCE_LSB_N 0.01f
+#define VSV_CODEC_SPEED_MIN_RAD_S (-800.0f)
+#define VSV_CODEC_SPEED_MAX_RAD_S 800.0f
+#define VSV_CODEC_SPEED_LSB_RAD_S 1e-4f
+#define VSV_CODEC_VOLT_MIN_V (-300.0f)
+#define VSV_CODEC_VOLT_MAX_V 300.0f
+#define VSV_CODEC_VOLT_LSB_V 1e-4f
+#define VSV_CODEC_PRESS_MIN_PA 0.0f
+#define VSV_CODEC_PRESS_MAX_PA 50e6f
+#define VSV_CODEC_PRESS_LSB_PA 1000.0f
+
+/** FADEC mode request (FADEC_DMD.ModeRequest). */
+#define VSV_CODEC_MODE_REQ_STANDBY 0u /**< drive off; also clears a latched FAILSAFE */
+#define VSV_CODEC_MODE_REQ_ACTIVE 1u  /**< closed-loop position control */
+#define VSV_CODEC_MODE_REQ_MAX 1u
+
+/** Node mode (VSV_STATUS.Mode). */
+#define VSV_CODEC_MODE_INIT 0u
+#define VSV_CODEC_MODE_ACTIVE 1u
+#define VSV_CODEC_MODE_FAILSAFE 2u
+#define VSV_CODEC_MODE_MAX 2u
+
+/* ---- Codec error codes (negative; vsv_err_t codes are also used) ------------------------ */
+#define VSV_CODEC_E_SATURATED (-100) /**< encode: a value was saturated; frame IS written */
+#define VSV_CODEC_E_NAN (-101)       /**< encode: a value was NaN; frame NOT written */
+#define VSV_CODEC_E_ID (-102)        /**< decode: the frame's id is not this frame type */
+#define VSV_CODEC_E_LENGTH (-103)    /**< decode: dlc != 8 */
+#define VSV_CODEC_E_RAW_RANGE (-104) /**< decode: a raw value outside the DBC range */
+
+/* ---- Frame contents in physical units --------------------------------------------------- */
+/** EHA_POS. */
+typedef struct {
+  uint16_t tick;        /**< control tick the sample belongs to (mod 2^16) */
+  uint8_t sensor_fault; /**< 1 = sensor declares the value invalid (encode: nonzero -> 1) */
+  float y_m;            /**< rod position [m], 0..0.3 */
+} vsv_codec_pos_t;
+
+/** EHA_FORCE. */
+typedef struct {
+  uint16_t tick;
+  uint8_t sensor_fault;
+  float force_n; /**< S1*P1 - S2*P2 [N], -80e3..80e3 */
+} vsv_codec_force_t;
+
+/** EHA_SPEED. */
+typedef struct {
+  uint16_t tick;
+  uint8_t sensor_fault;
+  float omega_rad_s; /**< motor speed [rad/s], -800..800 */
+} vsv_codec_speed_t;
+
+/** EHA_PRESS (monitoring). */
+typedef struct {
+  uint16_t tick;
+  uint8_t sensor_fault;
+  float p1_pa; /**< chamber-1 absolute pressure [Pa], 0..50e6 */
+  float p2_pa; /**< chamber-2 absolute pressure [Pa], 0..50e6 */
+} vsv_codec_press_t;
+
+/** VSV_CMD. */
+typedef struct {
+  uint16_t tick;        /**< tick of the sensor set this command answers */
+  uint8_t drive_enable; /**< 1 = apply u_v; 0 = drive off (encode: nonzero -> 1) */
+  float u_v;            /**< motor voltage [V], -300..300 */
+} vsv_codec_cmd_t;
+
+/** FADEC_DMD. */
+typedef struct {
+  uint8_t mode_request; /**< VSV_CODEC_MODE_REQ_* */
+  float demand_m;       /**< rod-position demand [m], 0..0.3 */
+} vsv_codec_dmd_t;
+
+/** VSV_STATUS. */
+typedef struct {
+  uint16_t tick;   /**< tick of the last command sent */
+  uint8_t mode;    /**< VSV_CODEC_MODE_* */
+  uint32_t status; /**< status word: vsv_common.h bits 0..15, vsv_node.h bits 16..31 */
+} vsv_codec_status_t;
+
+/* ---- Controller role -------------------------------------------------------------------- */
+int32_t vsv_codec_decode_pos(const vsv_can_frame_t *frame, vsv_codec_pos_t *out);
+int32_t vsv_codec_decode_force(const vsv_can_frame_t *frame, vsv_codec_force_t *out);
+int32_t vsv_codec_decode_speed(const vsv_can_frame_t *frame, vsv_codec_speed_t *out);
+int32_t vsv_codec_decode_press(const vsv_can_frame_t *frame, vsv_codec_press_t *out);
+int32_t vsv_codec_decode_dmd(const vsv_can_frame_t *frame, vsv_codec_dmd_t *out);
+/** Encodes VSV_CMD. u_v saturates at +-300 V (VSV_CODEC_E_SATURATED). */
+int32_t vsv_codec_encode_cmd(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
+                             vsv_can_frame_t *out);
+/** Encodes VSV_STATUS. mode > VSV_CODEC_MODE_MAX: VSV_E_RANGE, nothing written. */
+int32_t vsv_codec_encode_status(const vsv_codec_status_t *in, vsv_e2e_tx_t *tx,
+                                vsv_can_frame_t *out);
+
+/* ---- Peer role (harness, tests) --------------------------------------------------------- */
+int32_t vsv_codec_encode_pos(const vsv_codec_pos_t *in, vsv_e2e_tx_t *tx, vsv_can_frame_t *out);
+int32_t vsv_codec_encode_force(const vsv_codec_force_t *in, vsv_e2e_tx_t *tx,
+                               vsv_can_frame_t *out);
+int32_t vsv_codec_encode_speed(const vsv_codec_speed_t *in, vsv_e2e_tx_t *tx,
+                               vsv_can_frame_t *out);
+/** Encodes EHA_PRESS; saturated if either pressure is out of range, NaN if either is NaN. */
+int32_t vsv_codec_encode_press(const vsv_codec_press_t *in, vsv_e2e_tx_t *tx,
+                               vsv_can_frame_t *out);
+/** Encodes FADEC_DMD. mode_request > VSV_CODEC_MODE_REQ_MAX: VSV_E_RANGE, nothing written. */
+int32_t vsv_codec_encode_dmd(const vsv_codec_dmd_t *in, vsv_e2e_tx_t *tx, vsv_can_frame_t *out);
+int32_t vsv_codec_decode_cmd(const vsv_can_frame_t *frame, vsv_codec_cmd_t *out);
+int32_t vsv_codec_decode_status(const vsv_can_frame_t *frame, vsv_codec_status_t *out);
+
+/* ---- Diagnostics (own object: not linked unless used) ----------------------------------- */
+/** Text for a codec / vsv_err_t code, e.g. "VSV_CODEC_E_RAW_RANGE: raw value outside the DBC
+ *  range". Never NULL. */
+const char *vsv_codec_strerror(int32_t code);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_CODEC_H */

@@ -1,0 +1,18 @@
+# Codec, E2E and DBC checks (label sil).
+vsv_add_gtest(vsv_codec_test LABEL sil
+    SOURCES e2e_test.cpp codec_test.cpp
+    LIBS vsv_codec vsv_codec_internal_headers)
+vsv_host_flags(vsv_codec_test)
+
+# Helper for the cantools comparison: C codec behind a line protocol on stdin/stdout.
+add_executable(vsv_codec_tool codec_tool.cpp)
+target_link_libraries(vsv_codec_tool PRIVATE vsv_codec)
+vsv_host_flags(vsv_codec_tool)
+
+add_test(NAME codec_dbc_cantools
+    COMMAND ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_dbc.py
+            --tool $<TARGET_FILE:vsv_codec_tool>
+            --dbc ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
+add_test(NAME codec_regenerate_unchanged
+    COMMAND ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_regen.py --root ${VSV_SOURCE_DIR})
+set_tests_properties(codec_dbc_cantools codec_regenerate_unchanged PROPERTIES LABELS sil)
