@@ -24,7 +24,7 @@ def load_build(build_dir: str | Path) -> dict:
     except json.JSONDecodeError as e:
         raise BuildError(f"{info}: not valid JSON ({e})") from None
     data["build_dir"] = str(build_dir)
-    data["fw_elf"], data["bench_elf"] = data["images"]
+    data["images"] = [p for p in (data["fw_elf"], data["bench_elf"]) if p]
     for p in data["images"]:
         if not Path(p).is_file():
             raise BuildError(f"{p} not found: build the preset (cmake --build --preset {data['core']})")

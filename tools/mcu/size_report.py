@@ -55,10 +55,36 @@ def section_sizes(elf: str) -> dict[str, int]:
     return sizes
 
 
-def read_su(build_dir: Path) -> dict[str, tuple[int, str, str]]:
-    """function -> (bytes, qualifier, file) from every .su file of the build."""
+_MAP_OBJ_RE = re.compile(r"(\S+?\.obj)\b")
+_MAP_AR_RE = re.compile(r"(\S+?\.a)\(([^)]+?\.obj)\)")
+
+
+def image_su_files(elf_path: str, build_dir: Path) -> list[Path]:
+    """The .su files of exactly the objects linked into the image (from its link map), so a
+    function name defined in two images of the same build (vsv_main) is not mixed up."""
+    map_path = Path(elf_path).with_suffix(".map")
+    if not map_path.is_file():
+        raise ReportError(f"{map_path} not found (the images link with -Wl,-Map)")
+    text = map_path.read_text(errors="replace")
+    found: set[Path] = set()
+    for ar, member in set(_MAP_AR_RE.findall(text)):
+        ar_path = Path(ar) if Path(ar).is_absolute() else build_dir / ar
+        if not str(ar_path).startswith(str(build_dir)):
+            continue  # toolchain libraries (libgcc, newlib): no .su, frames from disassembly
+        stem = member[:-len(".obj")]
+        found.update((ar_path.parent / "CMakeFiles").glob(f"*/**/{stem}.su"))
+    for obj in set(_MAP_OBJ_RE.findall(_MAP_AR_RE.sub("", text))):
+        obj_path = Path(obj) if Path(obj).is_absolute() else build_dir / obj
+        su = obj_path.with_suffix(".su")
+        if su.is_file():
+            found.add(su)
+    return sorted(found)
+
+
+def read_su(su_files: list[Path]) -> dict[str, tuple[int, str, str]]:
+    """function -> (bytes, qualifier, file) from the given .su files."""
     frames: dict[str, tuple[int, str, str]] = {}
-    for su in build_dir.rglob("*.su"):
+    for su in su_files:
         for line in su.read_text(errors="replace").splitlines():
             parts = line.split("\t")
             if len(parts) != 3:
@@ -141,7 +167,8 @@ def disassemble(elf: str, funcs: set[str]):
 class StackGraph:
     def __init__(self, elf: Elf32, build_dir: Path):
         self.funcs = {s.name for s in elf.functions()}
-        self.su = read_su(build_dir)
+        self.su_files = image_su_files(str(elf.path), build_dir)
+        self.su = read_su(self.su_files)
         self.calls, self.indirect, self.asm_frame = disassemble(str(elf.path), self.funcs)
         self.memo: dict[str, tuple[int, list[str]]] = {}
 
@@ -247,7 +274,7 @@ def main(argv=None) -> int:
     try:
         for bd in a.build_dirs:
             info = load_build(bd)
-            for elf in (info["fw_elf"], info["bench_elf"]):
+            for elf in info["images"]:
                 r = report_image(elf, Path(bd), info["core"])
                 r["app"] = info["app"]
                 r["budgeted"] = elf == info["fw_elf"]

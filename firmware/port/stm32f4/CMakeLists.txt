@@ -61,23 +61,21 @@ endfunction()
 
 vsv_mcu_image(vsv_fw_${part} SOURCES common/vsv_main.c ${app_src} LIBS ${app_libs})
 
-# Bench image: the real code plus bench entry points the emulator calls directly.
-set(bench_libs ${app_libs})
+# Bench image: the real code plus bench entry points the emulator calls directly (needs the law).
 if(TARGET vsv_law)
-  list(APPEND bench_libs vsv_law)
-  set(bench_law_def VSV_BENCH_HAVE_LAW=1)
+  vsv_mcu_image(vsv_bench_${part}
+      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c bench/vsv_bench_config.c ${app_src}
+      LIBS ${app_libs} vsv_law
+      KEEP vsv_bench_law_init vsv_bench_law_step vsv_bench_node_init vsv_bench_node_prepare
+           vsv_bench_node_run)
+  target_include_directories(vsv_bench_${part} PRIVATE bench)
+  set(bench_elf "${CMAKE_CURRENT_BINARY_DIR}/vsv_bench_${part}.elf")
 else()
-  set(bench_law_def VSV_BENCH_HAVE_LAW=0)
+  message(STATUS "firmware/port/stm32f4: vsv_law not found, no bench image")
+  set(bench_elf "")
 endif()
-vsv_mcu_image(vsv_bench_${part} SOURCES bench/vsv_bench_main.c bench/vsv_bench.c ${app_src}
-    LIBS ${bench_libs}
-    KEEP vsv_bench_law_init vsv_bench_law_step vsv_bench_node_init vsv_bench_node_prepare
-         vsv_bench_node_run)
-target_include_directories(vsv_bench_${part} PRIVATE bench)
-target_compile_definitions(vsv_bench_${part} PRIVATE ${bench_law_def})
 
 # What tools/mcu reads: which part, which app, where the objects are.
 file(WRITE ${CMAKE_BINARY_DIR}/vsv_mcu_build.json
 "{\"core\": \"${VSV_MCU_CORE}\", \"part\": \"${part}\", \"app\": \"${VSV_MCU_APP}\",
- \"have_law\": \"${bench_law_def}\",
- \"images\": [\"${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_${part}.elf\", \"${CMAKE_CURRENT_BINARY_DIR}/vsv_bench_${part}.elf\"]}\n")
+ \"fw_elf\": \"${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_${part}.elf\", \"bench_elf\": \"${bench_elf}\"}\n")

@@ -2,9 +2,8 @@
  * @file vsv_bench.c
  * @brief Bench entry points (vsv_bench.h). Built for host and MCU from this one source.
  *
- * VSV_BENCH_HAVE_LAW=1: law path = the real controller (firmware/law).
- * VSV_BENCH_HAVE_LAW=0: law path = the stand-in PI of standin/ (says so in every report).
- * The node path always goes through vsv_app.h (real node or stand-in, whichever is linked).
+ * Law path: the real controller (firmware/law, vsv_controller_*).
+ * Node path: through vsv_app.h (real node, or the port's stand-in while vsv_node is missing).
  */
 #include "vsv_bench.h"
 
@@ -13,42 +12,53 @@
 
 #include "vsv_app.h"
 
-#ifndef VSV_BENCH_HAVE_LAW
-#define VSV_BENCH_HAVE_LAW 0
-#endif
+/* ---------------------------------------------------------------- law path ------------ */
+/* compile-time check (C99): vsv_bench_out_t.ctrl holds a vsv_controller_out_t */
+typedef char vsv_bench_ctrl_fits[(sizeof(vsv_controller_out_t) <=
+                                  sizeof(((vsv_bench_out_t *)0)->ctrl)) ? 1 : -1];
 
-/* ---------------------------------------------------------------- law path (stand-in) -- */
-#if !VSV_BENCH_HAVE_LAW
-static float g_integ_v;
+static vsv_controller_config_t g_cfg;
+static vsv_controller_state_t g_st;
+static float g_demand_m;
 static uint32_t g_law_ok;
 
-int32_t vsv_bench_law_init(uint32_t law) {
-  g_integ_v = 0.0f;
-  g_law_ok = law < VSV_BENCH_LAW_COUNT ? 1u : 0u;
-  return g_law_ok ? 0 : -3;
+int32_t vsv_bench_law_init(uint32_t law, const vsv_bench_in_t *first) {
+  g_law_ok = 0u;
+  if (first == NULL) {
+    return VSV_E_NULL;
+  }
+  int32_t rc = vsv_bench_config(law, &g_cfg);
+  if (rc == VSV_OK) {
+    rc = vsv_controller_init(&g_cfg, &g_st, first->y_m);
+  }
+  if (rc == VSV_OK) {
+    rc = vsv_controller_set_demand(&g_cfg, &g_st, first->demand_m);
+  }
+  g_demand_m = first->demand_m;
+  g_law_ok = rc == VSV_OK ? 1u : 0u;
+  return rc;
 }
 
 int32_t vsv_bench_law_step(const vsv_bench_in_t *in, vsv_bench_out_t *out) {
   memset(out, 0, sizeof *out);
-  if (!g_law_ok) {
-    out->rc = -2;
+  if (!g_law_ok || in == NULL) {
+    out->rc = VSV_E_STATE;
     return out->rc;
   }
-  const float e_m = in->demand_m - in->y_m;
-  g_integ_v += 50.0f * e_m;
-  float u_v = 2000.0f * e_m + g_integ_v - 1.0e-4f * in->force_n + 0.001f * in->omega_rad_s;
-  out->status = 0u;
-  if (u_v > 24.0f) {
-    u_v = 24.0f;
-    out->status = 1u;
-  } else if (u_v < -24.0f) {
-    u_v = -24.0f;
-    out->status = 1u;
+  if (in->demand_m != g_demand_m) {
+    /* an out-of-range demand is refused (VSV_E_RANGE) and the old one kept, as on the node */
+    (void)vsv_controller_set_demand(&g_cfg, &g_st, in->demand_m);
+    g_demand_m = in->demand_m;
   }
-  out->u_v = u_v;
-  return 0;
+  const vsv_meas_t meas = {in->y_m, in->force_n, in->omega_rad_s};
+  vsv_controller_out_t o;
+  memset(&o, 0, sizeof o);
+  out->rc = vsv_controller_step(&g_cfg, &g_st, &meas, &o);
+  out->status = o.status;
+  out->u_v = o.u_v;
+  memcpy(out->ctrl, &o, sizeof o);
+  return out->rc;
 }
-#endif
 
 /* ---------------------------------------------------------------- node path ----------- */
 static vsv_can_frame_t g_rx[4];

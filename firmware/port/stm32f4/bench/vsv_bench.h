@@ -11,15 +11,17 @@
 #define VSV_BENCH_H
 #include <stdint.h>
 
+#include "vsv/vsv_controller.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/** Laws the bench can select (vsv_bench_law_init / vsv_bench_node_init argument). */
-#define VSV_BENCH_LAW_RC 0u
-#define VSV_BENCH_LAW_SMC 1u
-#define VSV_BENCH_LAW_HTI 2u
-#define VSV_BENCH_LAW_COUNT 3u
+/** Laws: the vsv_law_kind_t values (VSV_LAW_RC, VSV_LAW_RC_LITERAL, VSV_LAW_SMC, VSV_LAW_HTI). */
+#define VSV_BENCH_LAW_COUNT 4u
+
+/** The bench's controller configuration for `law` (bench/vsv_bench_config.c). */
+int32_t vsv_bench_config(uint32_t law, vsv_controller_config_t *cfg);
 
 /** One tick's inputs (a row of the recorded closed-loop CSV). */
 typedef struct {
@@ -37,15 +39,18 @@ typedef struct {
   int32_t rc;                       /**< return code of the step (VSV_OK or < 0) */
   uint32_t status;                  /**< status word */
   float u_v;                        /**< voltage command [V] */
+  uint32_t ctrl[12];                /**< law path: vsv_controller_out_t, raw words */
   uint32_t n_tx;                    /**< node path: frames sent this tick */
   uint32_t tx_id[VSV_BENCH_MAX_TX];
   uint32_t tx_dlc[VSV_BENCH_MAX_TX];
   uint8_t tx_data[VSV_BENCH_MAX_TX][8];
 } vsv_bench_out_t;
 
-/** Law path: configures the controller for `law`. VSV_OK, or < 0 (also for an unknown law). */
-int32_t vsv_bench_law_init(uint32_t law);
-/** Law path: set demand + controller step on *in; fills *out. Returns out->rc. */
+/** Law path: configures the controller for `law` (vsv_bench_config), at rest at first->y_m,
+ *  demand first->demand_m. VSV_OK, or < 0 (also for an unknown law). */
+int32_t vsv_bench_law_init(uint32_t law, const vsv_bench_in_t *first);
+/** Law path: set demand (when it changed) + controller step on *in; fills *out. Returns
+ *  out->rc. The tick counted as "the law" is the vsv_controller_step call inside. */
 int32_t vsv_bench_law_step(const vsv_bench_in_t *in, vsv_bench_out_t *out);
 
 /** Node path: configures the node (and its controller) for `law`. */

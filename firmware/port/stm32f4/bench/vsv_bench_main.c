@@ -8,11 +8,11 @@
 #include "vsv_cortexm.h"
 
 void vsv_main(void) {
-  const vsv_bench_in_t in = {0u, 0.02f, 0.0f, 0.0f, 0.0f};
+  const vsv_bench_in_t in = {0u, 0.15f, 0.1f, 0.0f, 0.0f};
   vsv_bench_out_t out;
-  (void)vsv_bench_law_init(VSV_BENCH_LAW_RC);
+  (void)vsv_bench_law_init(VSV_LAW_RC, &in);
   (void)vsv_bench_law_step(&in, &out);
-  (void)vsv_bench_node_init(VSV_BENCH_LAW_RC);
+  (void)vsv_bench_node_init(VSV_LAW_RC);
   (void)vsv_bench_node_prepare(&in);
   (void)vsv_bench_node_run(&out);
   for (;;) {
