@@ -9,7 +9,7 @@ function(vsv_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${A_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area plant firmware codec sil vcan cross fixed)
+foreach(area params plant firmware codec sil vcan cross fixed)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()
