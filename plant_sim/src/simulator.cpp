@@ -20,9 +20,13 @@
  * CVodeReInit at the event time.
  *
  * Method: BDF (variable order <= max_order, default 5, stability-limit detection on), Newton
- * iteration, SUNDIALS dense linear solver with the analytic Jacobian, relative tolerance rtol
- * and per-state absolute tolerances atol = [atol_y, atol_ydot, atol_p, atol_p, atol_omega]
- * (SimOptions; defaults 1e-8 and [1e-10 m, 1e-8 m/s, 1e-2 Pa, 1e-2 Pa, 1e-8 rad/s]).
+ * iteration, SUNDIALS dense linear solver with the analytic Jacobian, per-state tolerances
+ * through an error-weight function: ewt_i = 1/(rtol_i |x_i| + atol_i) with
+ * rtol = [rtol_y, rtol_ydot, rtol_p, rtol_p, rtol_omega], atol = [atol_y, atol_ydot, atol_p,
+ * atol_p, atol_omega] (SimOptions; defaults [1e-8, 1e-3, 1e-4, 1e-4, 1e-6] and
+ * [1e-10 m, 1e-4 m/s, 100 Pa, 100 Pa, 1e-6 rad/s]).
+ * A change of u at a tick is a jump of ω̇: the solver is restarted there (CVodeReInit) unless
+ * SimOptions::reinit_on_input_change is false.
  * CVodeSetStopTime(t_k+1) before every tick: the solver never steps past the next command.
  * -------------------------------------------------------------------------- */
 #include "vsv/plant/simulator.hpp"
@@ -62,6 +66,7 @@ struct Simulator::Impl {
   sun::DenseSolver ls;
   sun::CvodeMem cv;
 
+  double reltol[kNumStates] = {0, 0, 0, 0, 0};
   RodMode mode = RodMode::Free;
   double u_applied_v = 0.0;  // read by the callbacks
   double t_s = 0.0;
@@ -130,6 +135,21 @@ struct Simulator::Impl {
     return 0;
   }
 
+  // ewt_i = 1 / (rtol_i |x_i| + atol_i): per-state relative and absolute tolerances.
+  static int error_weights(N_Vector yv, N_Vector ewt, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const double* x = N_VGetArrayPointer(yv);
+    const double* at = self->abstol.data();
+    const double* rt = self->reltol;
+    double* w = N_VGetArrayPointer(ewt);
+    for (int i = 0; i < kNumStates; ++i) {
+      const double tol = rt[i] * std::fabs(x[i]) + at[i];
+      if (!(tol > 0.0) || !std::isfinite(tol)) return -1;
+      w[i] = 1.0 / tol;
+    }
+    return 0;
+  }
+
   static void err_handler(int code, const char* module, const char* function, char* msg, void* user) {
     auto* self = static_cast<Impl*>(user);
     std::ostringstream os;
@@ -163,16 +183,22 @@ struct Simulator::Impl {
     at[kP1] = opt.atol_p_pa;
     at[kP2] = opt.atol_p_pa;
     at[kOmega] = opt.atol_omega_rad_s;
+    reltol[kY] = opt.rtol_y;
+    reltol[kYdot] = opt.rtol_ydot;
+    reltol[kP1] = opt.rtol_p;
+    reltol[kP2] = opt.rtol_p;
+    reltol[kOmega] = opt.rtol_omega;
     void* m = cv.get();
     sun::check(CVodeInit(m, &Impl::rhs, t_s, y.get()), "CVodeInit");
     sun::check(CVodeSetErrHandlerFn(m, &Impl::err_handler, this), "CVodeSetErrHandlerFn");
     sun::check(CVodeSetUserData(m, this), "CVodeSetUserData");
-    sun::check(CVodeSVtolerances(m, opt.rtol, abstol.get()), "CVodeSVtolerances");
+    sun::check(CVodeWFtolerances(m, &Impl::error_weights), "CVodeWFtolerances");
     sun::check(CVodeSetLinearSolver(m, ls.get(), a.get()), "CVodeSetLinearSolver");
     sun::check(CVodeSetJacFn(m, &Impl::jac), "CVodeSetJacFn");
     sun::check(CVodeSetMaxNumSteps(m, opt.max_steps_per_tick), "CVodeSetMaxNumSteps");
     sun::check(CVodeSetMaxOrd(m, opt.max_order), "CVodeSetMaxOrd");
     sun::check(CVodeSetStabLimDet(m, opt.stab_lim_det ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
+    if (opt.init_step_s > 0.0) sun::check(CVodeSetInitStep(m, opt.init_step_s), "CVodeSetInitStep");
     sun::check(CVodeRootInit(m, 2, &Impl::roots), "CVodeRootInit");
     sun::check(CVodeSetNoInactiveRootWarn(m), "CVodeSetNoInactiveRootWarn");
     set_root_directions();
@@ -325,7 +351,10 @@ struct Simulator::Impl {
     }
     if (t_end == t_s) return AdvanceStatus::Ok;
     if (std::fabs(u) > p.u_max_v) ++health.saturated_ticks;
-    u_applied_v = std::clamp(u, -p.u_max_v, p.u_max_v);
+    const double u_new = std::clamp(u, -p.u_max_v, p.u_max_v);
+    const bool restart = opt.reinit_on_input_change && base.ticks > 0 && u_new != u_applied_v;
+    u_applied_v = u_new;
+    if (restart) reinit_at(t_s);
 
     double backup[kNumStates];
     std::copy(y.data(), y.data() + kNumStates, backup);
@@ -415,7 +444,8 @@ struct Simulator::Impl {
 Simulator::Simulator(const PlantParams& plant, const ScenarioParams& scenario, const SimOptions& opt)
     : impl_(std::make_unique<Impl>(plant, scenario, opt)) {
   Impl& s = *impl_;
-  if (!(opt.rtol > 0.0) || !(opt.atol_y_m > 0.0) || !(opt.atol_ydot_m_s > 0.0) || !(opt.atol_p_pa > 0.0) ||
+  if (!(opt.rtol_y > 0.0) || !(opt.rtol_ydot > 0.0) || !(opt.rtol_p > 0.0) || !(opt.rtol_omega > 0.0) ||
+      !(opt.atol_y_m > 0.0) || !(opt.atol_ydot_m_s > 0.0) || !(opt.atol_p_pa > 0.0) ||
       !(opt.atol_omega_rad_s > 0.0)) {
     throw std::runtime_error("SimOptions: tolerances must be positive");
   }

@@ -52,14 +52,26 @@ struct Sensors {
 };
 
 struct SimOptions {
-  double rtol = 1e-8;               ///< CVODE relative tolerance
-  double atol_y_m = 1e-10;          ///< absolute tolerances per state
-  double atol_ydot_m_s = 1e-8;
-  double atol_p_pa = 1e-2;
-  double atol_omega_rad_s = 1e-8;
+  // Per-state tolerances (CVodeWFtolerances: ewt_i = 1/(rtol_i |x_i| + atol_i)).
+  // The defaults keep y within ~1e-6 relative of a converged solution over 2 s of 1 kHz ticks
+  // (plant_sim/bench): y integrates ω, so ω's local errors accumulate in y and ω is kept tight;
+  // ẏ and P carry the lightly damped oil-column mode (~1.2 kHz), whose ringing after each
+  // command step is ~1e-9 m in y and is not worth resolving (docs/plant.md §7).
+  double rtol_y = 1e-8;
+  double rtol_ydot = 1e-3;
+  double rtol_p = 1e-4;
+  double rtol_omega = 1e-6;
+  double atol_y_m = 1e-10;
+  double atol_ydot_m_s = 1e-4;
+  double atol_p_pa = 100.0;
+  double atol_omega_rad_s = 1e-6;
   long max_steps_per_tick = 100000; ///< CVodeSetMaxNumSteps
   int max_order = 5;                ///< CVodeSetMaxOrd (1..5)
   bool stab_lim_det = true;         ///< CVodeSetStabLimDet (BDF order >= 3 near the oil mode)
+  bool reinit_on_input_change = true;  ///< CVodeReInit when u changes (a ZOH step is a
+                                       ///< discontinuity of ω̇: restart instead of letting the
+                                       ///< BDF history fail its error test on it)
+  double init_step_s = 0.0;         ///< first step after a (re)start; 0 = CVODE's estimate
   double y0_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: scenario y0_frac * l
   double t0_s = 0.0;
   bool use_initial_state = false;   ///< true: start from initial_state instead of rest
@@ -94,7 +106,7 @@ struct Health {
 struct SolverStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, lin_setups = 0;
   long err_test_fails = 0, nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
-  long reinits = 0;   ///< CVodeReInit calls (one per end-stop event)
+  long reinits = 0;   ///< CVodeReInit calls (end-stop events and input changes)
   long ticks = 0;     ///< successful advance_to calls
   int last_order = 0;
   double last_step_s = 0;
