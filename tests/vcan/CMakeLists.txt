@@ -7,7 +7,7 @@
 #    tools/uml/run-in-uml.sh (directly on the host if its kernel has vcan). One ctest test per
 #    guest run; it fails if the gtest binary or the job fails in the guest.
 vsv_add_gtest(vsv_transport_test LABEL sil
-    SOURCES bus_contract_test.cpp inproc_bus_test.cpp candump_log_test.cpp
+    SOURCES bus_contract_test.cpp inproc_bus_test.cpp candump_log_test.cpp socketcan_host_test.cpp
     LIBS vsv_transport)
 vsv_host_flags(vsv_transport_test)
 target_include_directories(vsv_transport_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,3 +22,36 @@ add_test(NAME transport.log_read_by_python_can_and_cantools
             sh $<TARGET_FILE:vsv_transport_logtool> ${CMAKE_CURRENT_BINARY_DIR} ${VSV_VENV_PYTHON}
             ${CMAKE_CURRENT_SOURCE_DIR}/check_candump_log.py)
 set_tests_properties(transport.log_read_by_python_can_and_cantools PROPERTIES LABELS sil TIMEOUT 60)
+
+# --- label vcan: run inside the UML guest (or on the host's vcan0 when it has one) --------
+set(VSV_RUN_IN_UML ${VSV_SOURCE_DIR}/tools/uml/run-in-uml.sh)
+# Guest binaries: under VSV_SANITIZE without ASan (it cannot run in UML; see
+# hil/transport/CMakeLists.txt), with UBSan.
+add_executable(vsv_transport_vcan_test bus_contract_test.cpp socketcan_bus_test.cpp)
+target_link_libraries(vsv_transport_vcan_test PRIVATE vsv_transport_guest GTest::gtest GTest::gtest_main)
+target_include_directories(vsv_transport_vcan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+vsv_host_flags(vsv_transport_vcan_test)
+if(VSV_SANITIZE)
+  vsv_strip_asan(vsv_transport_vcan_test)
+  add_executable(vsv_transport_logtool_guest logtool.cpp)
+  target_link_libraries(vsv_transport_logtool_guest PRIVATE vsv_transport_guest)
+  vsv_host_flags(vsv_transport_logtool_guest)
+  vsv_strip_asan(vsv_transport_logtool_guest)
+  set(_logtool_guest vsv_transport_logtool_guest)
+else()
+  set(_logtool_guest vsv_transport_logtool)
+endif()
+
+# One ctest test per guest run; the gtest binary's exit status is the test's.
+add_test(NAME vcan.socketcan_bus
+    COMMAND ${VSV_RUN_IN_UML} --timeout 90 --quiet-info --
+            $<TARGET_FILE:vsv_transport_vcan_test>
+            --gtest_output=xml:${CMAKE_CURRENT_BINARY_DIR}/vcan_socketcan_bus.xml)
+add_test(NAME vcan.candump_capture
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/candump_capture_test.sh
+            ${VSV_RUN_IN_UML} $<TARGET_FILE:${_logtool_guest}>
+            ${CMAKE_CURRENT_BINARY_DIR}/candump_capture ${VSV_VENV_PYTHON}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_candump_log.py)
+add_test(NAME vcan.uml_runner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.sh ${VSV_RUN_IN_UML})
+set_tests_properties(vcan.socketcan_bus vcan.candump_capture vcan.uml_runner PROPERTIES
+    LABELS vcan TIMEOUT 120)

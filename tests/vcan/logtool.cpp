@@ -6,6 +6,8 @@
 //   vsv_transport_logtool send IFACE LOG EXPECT.json
 //       sends the same frame set on a SocketCAN interface through LoggingBus (wall-clock
 //       stamps, like candump), for comparison with a `candump -l` capture.
+//   vsv_transport_logtool count
+//       prints the number of frames in the set.
 //
 // Exit status 0 on success; otherwise a message on stderr naming what failed.
 #include "vsv/transport/candump_log.hpp"
@@ -108,7 +110,11 @@ int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "sample" && argc == 4) return sample(argv[2], argv[3]);
     if (cmd == "send" && argc == 5) return send(argv[2], argv[3], argv[4]);
-    std::cerr << "usage: " << argv[0] << " sample LOG EXPECT.json | send IFACE LOG EXPECT.json\n";
+    if (cmd == "count" && argc == 2) {
+      std::cout << frame_set().size() << "\n";
+      return 0;
+    }
+    std::cerr << "usage: " << argv[0] << " sample LOG EXPECT.json | send IFACE LOG EXPECT.json | count\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << argv[0] << ": " << e.what() << "\n";
