@@ -1,8 +1,31 @@
-# Lockstep SIL: runner, nodes of the in-process bus, metrics, traces, the vsv-sil CLI.
+# Lockstep SIL (docs/sil.md): metrics, traces, the plant-side sensor interface and FADEC nodes,
+# the runner with its two data paths (frames through codec + node + InProcessBus; direct),
+# the paper comparison, and the vsv-sil CLI.
 add_library(vsv_sil STATIC
   src/metrics.cpp
+  src/metrics_json.cpp
   src/trace.cpp
+  src/peer_nodes.cpp
+  src/link_direct.cpp
+  src/link_frames.cpp
+  src/run.cpp
+  src/compare.cpp
+  src/cli.cpp
 )
+if(TARGET vsv_controller_config)
+  target_sources(vsv_sil PRIVATE src/controller_config.cpp)
+  target_link_libraries(vsv_sil PUBLIC vsv_controller_config)
+else()
+  target_sources(vsv_sil PRIVATE src/controller_config_stub.cpp)  # TEMPORARY
+endif()
 target_include_directories(vsv_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsv_sil PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(vsv_sil PUBLIC
+  vsv_plant vsv_law vsv_codec vsv_node vsv_transport
+  nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(vsv_sil PRIVATE VSV_PARAMS_DIR="${VSV_PARAMS_DIR}")
 vsv_host_flags(vsv_sil)
+
+add_executable(vsv-sil src/main.cpp)
+target_link_libraries(vsv-sil PRIVATE vsv_sil)
+set_target_properties(vsv-sil PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/hil)
+vsv_host_flags(vsv-sil)

@@ -1,0 +1,34 @@
+// Builds the ControllerLink of a run (direct or frames path). Internal to vsv_sil.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vsv/plant/params.hpp"
+#include "vsv/sil/link.hpp"
+#include "vsv/sil/run.hpp"
+
+namespace vsv::sil {
+
+struct RunContext {
+  SilSettings sil;
+  double m_kg = 0.0;
+  double y0_m = 0.0;
+  std::int64_t tick_us = 1000;
+  std::string params_dir;
+  std::string bus_log_path;  ///< empty: no log
+};
+
+/// Throws SilError / vsv::ParamError for a bad controller file or override.
+std::unique_ptr<ControllerLink> make_link(const RunSpec& spec, const RunContext& ctx,
+                                          const plant::PlantParams& plant,
+                                          const std::vector<std::string>& controller_overrides);
+
+/// "0000abcd"
+std::string hex32(std::uint32_t v);
+/// Names of the set status bits, e.g. "SATURATED|FAULT_MEAS_NAN".
+std::string describe_status(std::uint32_t status);
+
+}  // namespace vsv::sil

@@ -1,0 +1,17 @@
+// JSON form of Metrics (metrics.json, compare.json). Absent values are null, never NaN.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+
+#include "vsv/sil/metrics.hpp"
+
+namespace vsv::sil {
+
+/// {"ISE", "ITSE", "IAE", "ITAE", "settling_s", "peak_error_m", "steady_error_m",
+///  "max_abs_u_v", "rms_u_v", "chatter", "chatter_tv_v_s", "steady_window_s": [a, b]};
+/// null if there are no metrics.
+nlohmann::ordered_json metrics_to_json(const std::optional<Metrics>& m);
+
+}  // namespace vsv::sil

@@ -1,0 +1,95 @@
+// One SIL run: what to run (RunSpec), how it ended (RunResult), and the entry point run_sil().
+//
+// A run couples the plant simulator (plant_sim) to the controller firmware (firmware/law, and
+// firmware/node on the frames path) in lockstep at a fixed control tick, with a scripted FADEC
+// demand. See docs/sil.md for the loop, the outputs and every definition.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vsv/sil/metrics.hpp"
+
+namespace vsv::sil {
+
+/// How plant and controller exchange data.
+enum class LinkPath {
+  frames,  ///< encoded CAN frames through the codec, the node logic and an InProcessBus (default)
+  direct,  ///< plant sensors -> vsv_controller_step() -> plant, no CAN (reference for quantisation)
+};
+
+/// How a run ended. Everything but `ok` stops the run at the tick where it was detected.
+enum class Verdict {
+  ok,                ///< ran to the end within every limit
+  diverged,          ///< |y - yd| exceeded sil.error_bound_m
+  plant_limit,       ///< the plant left its physical limits (its health verdict)
+  plant_failure,     ///< the integrator failed (non-finite state, CVODE error)
+  controller_fault,  ///< the controller raised a fault status bit
+  lockstep_error,    ///< a frame of the tick was missing or failed its E2E check
+};
+const char* to_string(Verdict v);
+const char* to_string(LinkPath p);
+
+/// Harness keys (namespace "sil." of --set). Defaults in docs/sil.md.
+struct SilSettings {
+  double demand_step_m = 0.005;    ///< FADEC step size from the initial rod position
+  double demand_step_t_s = 0.1;    ///< time of the step
+  double error_bound_m = 0.025;    ///< |y - yd| beyond this => verdict diverged
+  double duration_s = 2.0;         ///< default run length (--duration overrides)
+};
+
+struct RunSpec {
+  std::string controller = "rc";      ///< rc | rc-literal | smc | hti
+  std::string scenario = "nominal";   ///< name under params/scenario or a file
+  std::string plant = "identified";   ///< name under params/plant or a file
+  std::string params_dir;             ///< empty: the source tree's params/
+  std::int64_t tick_us = 1000;
+  std::optional<double> duration_s;   ///< empty: sil.duration_s
+  std::vector<std::string> sets;      ///< "key=value" overrides (see resolve in docs/sil.md)
+  LinkPath path = LinkPath::frames;
+  std::string out_dir;                ///< trace.csv, metrics.json, bus.log go here; empty: none
+};
+
+struct RunResult {
+  Verdict verdict = Verdict::ok;
+  std::string reason;          ///< human-readable, names the limit and the value
+  double t_stop_s = 0.0;       ///< last tick written
+  std::uint64_t ticks = 0;     ///< rows written
+  double tick_s = 0.0;
+  double duration_s = 0.0;
+  std::string plant_name, scenario_name, controller;
+  std::optional<Metrics> metrics;  ///< empty if fewer than 2 rows
+  std::uint64_t frames_logged = 0;
+  std::vector<MetricSample> samples;  ///< kept for compare (not written)
+};
+
+/// Thrown for bad input (unknown controller, unknown --set key, bad value, missing file).
+/// The message names what was wrong.
+class SilError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs one SIL simulation. Writes out_dir/{trace.csv,metrics.json,bus.log} if out_dir is set
+/// (bus.log only on the frames path). Throws SilError for bad input; a diverging run is not an
+/// error (it returns with its verdict).
+RunResult run_sil(const RunSpec& spec);
+
+/// --set assignments sorted by namespace. Resolution (docs/sil.md):
+///   "plant.K=V", "scenario.K=V", "controller.K=V", "sil.K=V": K must be a key of that
+///   namespace (the schema params/schema/<ns>.yaml, or the SilSettings keys for sil);
+///   a bare "K=V" goes to the one namespace that has K; none or several => SilError naming K.
+/// Values of plant/scenario/controller keys are validated later by the loaders (schema limits).
+struct ResolvedSets {
+  std::vector<std::string> plant, scenario, controller;  ///< "K=V" without the namespace
+  SilSettings sil;
+};
+ResolvedSets resolve_sets(const std::vector<std::string>& sets, const std::string& params_dir);
+
+/// The source tree's params/ (compiled in).
+std::string default_params_dir();
+
+}  // namespace vsv::sil

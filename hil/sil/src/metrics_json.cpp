@@ -1,0 +1,35 @@
+// JSON form of the metrics (see include/vsv/sil/metrics_json.hpp).
+#include "vsv/sil/metrics_json.hpp"
+
+#include <cmath>
+
+namespace vsv::sil {
+namespace {
+
+nlohmann::ordered_json num(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
+
+}  // namespace
+
+nlohmann::ordered_json metrics_to_json(const std::optional<Metrics>& om) {
+  if (!om) return nullptr;
+  const Metrics& m = *om;
+  nlohmann::ordered_json j;
+  j["ISE"] = num(m.ise);
+  j["ITSE"] = num(m.itse);
+  j["IAE"] = num(m.iae);
+  j["ITAE"] = num(m.itae);
+  j["settling_s"] = m.settling_s ? num(*m.settling_s) : nlohmann::ordered_json();
+  j["peak_error_m"] = num(m.peak_error_m);
+  j["steady_error_m"] = num(m.steady_error_m);
+  j["max_abs_u_v"] = num(m.max_abs_u_v);
+  j["rms_u_v"] = num(m.rms_u_v);
+  j["chatter"] = num(m.chatter_per_s);
+  j["chatter_tv_v_s"] = num(m.chatter_tv_v_s);
+  j["steady_window_s"] = {num(m.steady_window_start_s), num(m.steady_window_end_s)};
+  j["samples"] = m.samples;
+  return j;
+}
+
+}  // namespace vsv::sil
