@@ -3,7 +3,7 @@
 include(CheckCCompilerFlag)
 
 set(VSV_LAW_Q_SOURCES vsv_q.c)
-foreach(src vsv_hti_q.c vsv_smc_q.c vsv_ref_q.c vsv_vel_est_q.c vsv_rc_q.c vsv_controller_q.c)
+foreach(src vsv_baselines_q.c vsv_ref_q.c vsv_vel_est_q.c vsv_rc_q.c vsv_controller_q.c)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     list(APPEND VSV_LAW_Q_SOURCES ${src})
   endif()

@@ -55,3 +55,111 @@ int32_t vsv_q_sin_hpi(int32_t x_q31) {
   if (r < 0) r = 0; /* cannot happen (ax, q >= 0); keeps the bound explicit */
   return (x_q31 < 0) ? -r : r;
 }
+
+static uint32_t bitlen_u64(uint64_t x) {
+  uint32_t n = 0u;
+  uint32_t i;
+  for (i = 0u; i < 64u; i++) { /* bounded */
+    if (x == 0u) break;
+    x >>= 1;
+    n++;
+  }
+  return n;
+}
+
+vsv_q_gain_t vsv_q_gain_norm(int64_t m, int32_t shift) {
+  vsv_q_gain_t g;
+  uint64_t mag;
+  uint32_t len;
+  int32_t neg = (m < 0) ? 1 : 0;
+  int32_t k;
+  if (m == 0) {
+    g.k = 0;
+    g.shift = 0u;
+    return g;
+  }
+  /* |m| <= 2^63 fits in uint64 */
+  mag = neg ? (uint64_t)0 - (uint64_t)m : (uint64_t)m;
+  len = bitlen_u64(mag);
+  if (len > 31u) { /* drop (len - 31) bits with rounding */
+    uint32_t d = len - 31u;
+    mag = (mag + ((uint64_t)1 << (d - 1u))) >> d;
+    shift -= (int32_t)d;
+    if (mag >> 31) { /* rounding carried into bit 31 */
+      mag >>= 1;
+      shift -= 1;
+    }
+  } else if (len < 31u) {
+    uint32_t u = 31u - len;
+    mag <<= u;
+    shift += (int32_t)u;
+  }
+  while (shift > 62) { /* bounded: at most 31 passes before mag reaches 0 */
+    mag = (mag + 1u) >> 1;
+    shift--;
+    if (mag == 0u) break;
+  }
+  if (mag == 0u) {
+    g.k = 0;
+    g.shift = 0u;
+    return g;
+  }
+  if (shift < 0) { /* value too large to be a gain: saturate */
+    mag = (uint64_t)INT32_MAX;
+    shift = 0;
+  }
+  k = (int32_t)mag;
+  g.k = neg ? -k : k;
+  g.shift = (uint8_t)shift;
+  return g;
+}
+
+vsv_q_gain_t vsv_q_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2) {
+  return vsv_q_gain_norm((int64_t)g1.k * (int64_t)g2.k, (int32_t)g1.shift + (int32_t)g2.shift);
+}
+
+vsv_q_gain_t vsv_q_gain_div_u32(vsv_q_gain_t g, uint32_t d) {
+  int64_t num;
+  if (d == 0u) return g;
+  /* |k| * 2^31 / d: |k| < 2^31 so the dividend is < 2^62 */
+  num = (int64_t)g.k * ((int64_t)1 << 31);
+  if (num >= 0) {
+    num = (num + (int64_t)(d >> 1)) / (int64_t)d;
+  } else {
+    num = -((-num + (int64_t)(d >> 1)) / (int64_t)d);
+  }
+  return vsv_q_gain_norm(num, (int32_t)g.shift + 31);
+}
+
+vsv_q_gain_t vsv_q_gain_retarget(vsv_q_gain_t g, int32_t f_in, int32_t f_out) {
+  int32_t s = (int32_t)g.shift + f_in - f_out;
+  if (s < 0) {
+    g.k = (g.k > 0) ? INT32_MAX : (g.k < 0) ? INT32_MIN : 0;
+    g.shift = 0u;
+    return g;
+  }
+  while (s > 62) { /* bounded by the 31 bits of k */
+    g.k = vsv_q_shr(g.k, 1u);
+    s--;
+    if (g.k == 0) break;
+  }
+  if (s > 62) s = 62;
+  g.shift = (uint8_t)s;
+  return g;
+}
+
+uint32_t vsv_q_isqrt64(uint64_t x) {
+  uint64_t res = 0u;
+  uint64_t bit = (uint64_t)1 << 62;
+  uint32_t i;
+  for (i = 0u; i < 32u; i++) {
+    if (x >= res + bit) {
+      x -= res + bit;
+      res = (res >> 1) + bit;
+    } else {
+      res >>= 1;
+    }
+    bit >>= 2;
+  }
+  return (uint32_t)res;
+}

@@ -34,7 +34,7 @@ add_custom_target(vsv_fixed_objects ALL DEPENDS vsv_law_q vsv_fixed_float_canary
 # --- unit tests of the primitives and the laws (GoogleTest).
 set(_fixed_srcs test_q_primitives.cpp)
 set(_fixed_libs vsv_law_q)
-foreach(src test_hti_smc_q.cpp test_ref_q.cpp test_rc_q.cpp test_controller_q.cpp)
+foreach(src test_laws_q.cpp test_rc_q.cpp test_controller_q.cpp)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     list(APPEND _fixed_srcs ${src})
   endif()

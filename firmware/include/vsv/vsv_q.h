@@ -164,6 +164,32 @@ static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
 }
 
 /**
+ * Physical gain arithmetic (run time, integer only): a gain in "physical" form has value
+ * k * 2^-shift with |k| normalised to [2^30, 2^31) (or k == 0). These are used where a
+ * constant depends on run-time data (the reference plan's T, T^2, 1/T^3 at a new demand):
+ * "block floating point" computed once per plan, never per tick.
+ *
+ * vsv_q_gain_norm: renormalise a 64-bit mantissa m * 2^-shift to a 31-bit one (rounding, the
+ *   relative error is <= 2^-31); shift may go negative internally and is clamped to [0, 62]
+ *   (a value too large for that saturates k; one too small becomes 0).
+ * vsv_q_gain_mul: g1 * g2 (relative error <= 2^-30).
+ * vsv_q_gain_div_u32: g / d for an integer d >= 1 (d == 0 returns g unchanged); rel. error
+ *   <= 2^-30; one 64-by-32 division.
+ * vsv_q_gain_retarget: the same physical value, applied from a signal in Q(f_in) to a signal in
+ *   Q(f_out): shift' = shift + f_in - f_out (a shift' < 0 returns k saturated, shift 0:
+ *   the caller's output then saturates for any input >= 1 LSB, which is the exact behaviour of
+ *   a gain that large; a shift' > 62 drops mantissa bits: the output is then < 1 LSB).
+ */
+vsv_q_gain_t vsv_q_gain_norm(int64_t m, int32_t shift);
+vsv_q_gain_t vsv_q_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2);
+vsv_q_gain_t vsv_q_gain_div_u32(vsv_q_gain_t g, uint32_t d);
+vsv_q_gain_t vsv_q_gain_retarget(vsv_q_gain_t g, int32_t f_in, int32_t f_out);
+
+/** floor(sqrt(x)) of a 64-bit unsigned integer: bit-by-bit, exactly 32 iterations (bounded),
+ *  exact. Used once per reference plan, never per tick. */
+uint32_t vsv_q_isqrt64(uint64_t x);
+
+/**
  * Rounding, saturating division round(num * 2^shift / den).
  * Formats: num in Qn, den in Qd, result in Q(n_frac - d_frac + shift). shift in [0, 31]
  * (larger is treated as 31). Intermediate: 64-bit dividend (|num * 2^shift| <= 2^62), unsigned

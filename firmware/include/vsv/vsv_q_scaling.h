@@ -27,7 +27,7 @@
 #define VSV_QF_FORCE_N    12  /**< Q19.12  +-524288 N   LSB 2.44e-4 N: x2, u1, z2           */
 #define VSV_QF_FDOT_N_S    0  /**< Q31.0   +-2.1e9 N/s  LSB 1 N/s: du1/dt                   */
 #define VSV_QF_OMEGA_RAD_S 19 /**< Q12.19  +-4096 rad/s LSB 1.91e-6: x3, u2, z3             */
-#define VSV_QF_VOLT_V     21  /**< Q10.21  +-1024 V     LSB 4.77e-7 V: u (command)          */
+#define VSV_QF_VOLT_V     17  /**< Q14.17  +-16384 V    LSB 7.63e-6 V: u (command)          */
 #define VSV_QF_Z11        27  /**< Q4.27   +-16 kg m    LSB 7.45e-9: z11 = m (y - yd)       */
 #define VSV_QF_Z12        25  /**< Q6.25   +-64 kg m/s  LSB 2.98e-8: z12 = m (ydot - yd')   */
 #define VSV_QF_UNIT       30  /**< Q1.30   +-2          LSB 9.31e-10: dimensionless (tau, s) */
@@ -41,7 +41,7 @@
   X(force_n, VSV_QF_FORCE_N, "Q19.12", "N", 524288.0, "x2 = S1P1-S2P2, u1, z2 = x2 - u1")    \
   X(fdot_n_s, VSV_QF_FDOT_N_S, "Q31.0", "N/s", 2147483648.0, "du1/dt")                       \
   X(omega_rad_s, VSV_QF_OMEGA_RAD_S, "Q12.19", "rad/s", 4096.0, "x3 = omega, u2, z3")       \
-  X(volt_v, VSV_QF_VOLT_V, "Q10.21", "V", 1024.0, "voltage command u")                       \
+  X(volt_v, VSV_QF_VOLT_V, "Q14.17", "V", 16384.0, "voltage command u")                     \
   X(z11, VSV_QF_Z11, "Q4.27", "kg m", 16.0, "z11 = m (y - yd)")                              \
   X(z12, VSV_QF_Z12, "Q6.25", "kg m/s", 64.0, "z12 = m (ydot - yd')")                        \
   X(unit, VSV_QF_UNIT, "Q1.30", "1", 2.0, "dimensionless: tau, Phi/eps ratios")

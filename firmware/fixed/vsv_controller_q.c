@@ -1,0 +1,135 @@
+/* Fixed-point controller dispatch: see vsv_controller_q.h (twin of firmware/law/vsv_controller.c). */
+#include "vsv/vsv_controller_q.h"
+
+#include <stddef.h>
+
+#include "vsv/vsv_controller.h" /* law kinds and config field numbers only */
+
+#define VSV_CTRL_Q_MAGIC 0x43545151u /* "CTQQ" */
+#define CFG_ERR(f) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(f))
+
+static int32_t check_top(const vsv_controller_q_config_t *cfg) {
+  if (cfg->law != (uint32_t)VSV_LAW_RC && cfg->law != (uint32_t)VSV_LAW_SMC &&
+      cfg->law != (uint32_t)VSV_LAW_HTI) {
+    return CFG_ERR(VSV_CTRL_F_LAW);
+  }
+  if (cfg->u_max <= 0) return CFG_ERR(VSV_CTRL_F_UMAX);
+  if (cfg->y_min == INT32_MIN) return CFG_ERR(VSV_CTRL_F_YMIN);
+  if (!(cfg->y_max > cfg->y_min) || cfg->y_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_YMAX);
+  if (cfg->force_max <= 0 || cfg->force_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_FMAX);
+  if (cfg->omega_max <= 0 || cfg->omega_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_WMAX);
+  return VSV_OK;
+}
+
+int32_t vsv_controller_q_init(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
+                              int32_t y0) {
+  int32_t rc;
+  if (cfg == NULL || st == NULL) return VSV_E_NULL;
+  st->magic = 0u;
+  rc = check_top(cfg);
+  if (rc != VSV_OK) return rc;
+  rc = vsv_ref_q_init(&cfg->ref, &st->ref, y0);
+  if (rc != VSV_OK) return rc;
+  rc = vsv_vel_est_q_init(&cfg->est, &st->est, y0);
+  if (rc != VSV_OK) return rc;
+  if (cfg->law == (uint32_t)VSV_LAW_RC) {
+    rc = vsv_rc_q_init(&cfg->rc, &st->rc);
+  } else if (cfg->law == (uint32_t)VSV_LAW_SMC) {
+    rc = vsv_smc_q_check(&cfg->smc);
+  } else {
+    rc = vsv_hti_q_check(&cfg->hti);
+  }
+  if (rc != VSV_OK) return rc;
+  st->ticks = 0u;
+  st->u_prev = 0;
+  st->magic = VSV_CTRL_Q_MAGIC;
+  return VSV_OK;
+}
+
+int32_t vsv_controller_q_set_demand(const vsv_controller_q_config_t *cfg,
+                                    vsv_controller_q_state_t *st, int32_t demand) {
+  if (cfg == NULL || st == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_CTRL_Q_MAGIC) return VSV_E_STATE;
+  return vsv_ref_q_set_demand(&cfg->ref, &st->ref, demand);
+}
+
+static void out_safe(vsv_controller_q_out_t *out, uint32_t status) {
+  out->u = 0;
+  out->status = status;
+  out->u_unsat = 0;
+}
+
+int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
+                              const vsv_meas_q_t *meas, vsv_controller_q_out_t *out) {
+  vsv_law_in_q_t in;
+  vsv_ref_q_sample_t ref;
+  int32_t vhat = 0;
+  int32_t u = 0;
+  uint32_t status = 0u;
+  int32_t rc;
+  if (out != NULL) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    out->ref.yd = 0;
+    out->ref.yd_dot = 0;
+    out->ref.yd_ddot = 0;
+    out->ref.yd_dddot = 0;
+    out->ydot_est = 0;
+  }
+  if (cfg == NULL || st == NULL || meas == NULL || out == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_CTRL_Q_MAGIC) return VSV_E_STATE;
+  if (st->ticks < 0xFFFFFFFFu) st->ticks += 1u;
+  rc = vsv_ref_q_step(&cfg->ref, &st->ref, &ref);
+  if (rc != VSV_OK) return rc;
+  out->ref = ref;
+  /* 1. measurement checks (NaN cannot occur: see the header) */
+  if (meas->y < cfg->y_min || meas->y > cfg->y_max || vsv_q_abs(meas->force) > cfg->force_max ||
+      vsv_q_abs(meas->omega) > cfg->omega_max) {
+    status |= VSV_STATUS_FAULT_MEAS_RANGE;
+    out_safe(out, status);
+    out->ydot_est = st->est.vhat;
+    st->u_prev = 0;
+    return VSV_OK;
+  }
+  /* 2. velocity estimate */
+  rc = vsv_vel_est_q_step(&cfg->est, &st->est, meas->y, meas->omega, &vhat);
+  if (rc != VSV_OK) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    st->u_prev = 0;
+    return VSV_OK;
+  }
+  out->ydot_est = vhat;
+  /* 3.-4. the law */
+  in.y = meas->y;
+  in.ydot = vhat;
+  in.force = meas->force;
+  in.omega = meas->omega;
+  in.ref = ref;
+  if (cfg->law == (uint32_t)VSV_LAW_RC) {
+    rc = vsv_rc_q_step(&cfg->rc, &st->rc, &in, &u);
+  } else if (cfg->law == (uint32_t)VSV_LAW_SMC) {
+    rc = vsv_smc_q_step(&cfg->smc, &in, &u);
+  } else {
+    rc = vsv_hti_q_step(&cfg->hti, &in, &u);
+  }
+  if (rc != VSV_OK) {
+    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
+    st->u_prev = 0;
+    return VSV_OK;
+  }
+  /* 5. saturation */
+  out->u_unsat = u;
+  if (u > cfg->u_max) {
+    u = cfg->u_max;
+    status |= VSV_STATUS_SATURATED;
+  } else if (u < -cfg->u_max) {
+    u = -cfg->u_max;
+    status |= VSV_STATUS_SATURATED;
+  }
+  if (cfg->law == (uint32_t)VSV_LAW_RC && vsv_rc_q_in_boundary_layer(&cfg->rc, &st->rc)) {
+    status |= VSV_STATUS_BOUNDARY_LAYER;
+  }
+  out->u = u;
+  out->status = status;
+  st->u_prev = u;
+  return VSV_OK;
+}

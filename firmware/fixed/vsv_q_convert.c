@@ -1,0 +1,279 @@
+/* Host-side float <-> fixed conversion (see vsv_q_convert.h). Uses float; never in an MCU image. */
+#include "vsv/vsv_q_convert.h"
+
+#include <math.h>
+#include <stddef.h>
+
+int32_t vsv_q_from_float(float x, int32_t frac, int32_t *raw) {
+  float s;
+  if (raw == NULL) return VSV_E_NULL;
+  *raw = 0;
+  if (!isfinite(x)) return VSV_E_RANGE;
+  s = floorf(ldexpf(x, (int)frac) + 0.5f); /* exact scaling; rounding half up */
+  if (!(s < 2147483648.0f)) {
+    *raw = INT32_MAX;
+    return VSV_E_RANGE;
+  }
+  if (s < -2147483648.0f) {
+    *raw = INT32_MIN;
+    return VSV_E_RANGE;
+  }
+  *raw = (int32_t)s;
+  return VSV_OK;
+}
+
+float vsv_q_to_float(int32_t raw, int32_t frac) { return ldexpf((float)raw, -(int)frac); }
+
+int32_t vsv_q_gain_phys_from_float(float v, vsv_q_gain_t *g) {
+  int e = 0;
+  float f;
+  int32_t k;
+  int32_t shift;
+  if (g == NULL) return VSV_E_NULL;
+  g->k = 0;
+  g->shift = 0u;
+  if (!isfinite(v)) return VSV_E_RANGE;
+  if (v == 0.0f) return VSV_OK;
+  f = frexpf(v, &e);                 /* v = f 2^e, 0.5 <= |f| < 1 */
+  k = (int32_t)ldexpf(f, 31);        /* exact: f has 24 significant bits */
+  shift = 31 - (int32_t)e;           /* v = k 2^-shift */
+  if (shift < 0) return VSV_E_RANGE; /* |v| >= 2^31 */
+  *g = vsv_q_gain_norm((int64_t)k, shift);
+  return VSV_OK;
+}
+
+int32_t vsv_q_gain_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t *g) {
+  vsv_q_gain_t p;
+  int32_t s;
+  int32_t rc;
+  if (g == NULL) return VSV_E_NULL;
+  g->k = 0;
+  g->shift = 0u;
+  if (!isfinite(v)) return VSV_E_RANGE;
+  if (v == 0.0f) return VSV_OK;
+  {
+    int e = 0;
+    float f = frexpf(v, &e);
+    int32_t k = (int32_t)ldexpf(f, 31);
+    s = 31 - (int32_t)e + f_in - f_out;
+    /* the float mantissa has 24 bits: up to 7 trailing zero bits can absorb a negative shift */
+    while (s < 0 && (k % 2) == 0 && k != 0) {
+      k /= 2;
+      s++;
+    }
+    if (s < 0) return VSV_E_RANGE;
+    p.k = k;
+    p.shift = 0u;
+    while (s > 62 && p.k != 0) { /* bounded by 31 bits */
+      p.k = vsv_q_shr(p.k, 1u);
+      s--;
+    }
+    if (p.k == 0) s = 0;
+    p.shift = (uint8_t)s;
+  }
+  rc = VSV_OK;
+  *g = p;
+  return rc;
+}
+
+/* ------------------------------------------------------------ configurations */
+#include "vsv/vsv_q_scaling.h"
+
+#define CFG_ERR(f) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(f))
+#define TRY_GAIN(v, fi, fo, dst, field)                              \
+  do {                                                               \
+    if (vsv_q_gain_from_float((v), (fi), (fo), (dst)) != VSV_OK) {   \
+      return CFG_ERR(field);                                         \
+    }                                                                \
+  } while (0)
+#define TRY_SIG(v, frac, dst, field)                                 \
+  do {                                                               \
+    if (vsv_q_from_float((v), (frac), (dst)) != VSV_OK) {            \
+      return CFG_ERR(field);                                         \
+    }                                                                \
+  } while (0)
+
+static int pos(float x) { return (isfinite(x) && x > 0.0f) ? 1 : 0; }
+
+int32_t vsv_ref_q_config_from_float(const vsv_ref_config_t *f, vsv_ref_q_config_t *q) {
+  float nr, nm;
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  if (!(isfinite(f->tick_s) && f->tick_s >= 1.0e-4f && f->tick_s <= 1.0e-2f)) {
+    return CFG_ERR(VSV_REF_F_TICK);
+  }
+  if (!(isfinite(f->rise_time_s) && f->rise_time_s >= f->tick_s && f->rise_time_s <= 100.0f)) {
+    return CFG_ERR(VSV_REF_F_RISE);
+  }
+  if (!pos(f->v_max_m_s)) return CFG_ERR(VSV_REF_F_VMAX);
+  if (!pos(f->a_max_m_s2)) return CFG_ERR(VSV_REF_F_AMAX);
+  /* the same float expressions as vsv_ref_set_demand: ceilf(dur / tick) */
+  nr = ceilf(f->rise_time_s / f->tick_s);
+  nm = ceilf(1000.0f / f->tick_s);
+  q->n_rise = (uint32_t)((nr < 1.0f) ? 1.0f : nr);
+  q->n_max = (uint32_t)nm;
+  TRY_GAIN(VSV_REF_SEPTIC_PEAK_VEL / (f->v_max_m_s * f->tick_s), VSV_QF_Y_M, 7, &q->kv,
+           VSV_REF_F_VMAX);
+  TRY_GAIN(VSV_REF_SEPTIC_PEAK_ACC / (f->a_max_m_s2 * f->tick_s * f->tick_s), VSV_QF_Y_M, 16,
+           &q->ka, VSV_REF_F_AMAX);
+  if (vsv_q_gain_phys_from_float(f->tick_s, &q->tick) != VSV_OK) return CFG_ERR(VSV_REF_F_TICK);
+  if (vsv_q_gain_phys_from_float(1.0f / f->tick_s, &q->rate) != VSV_OK) {
+    return CFG_ERR(VSV_REF_F_TICK);
+  }
+  TRY_SIG(f->y_min_m, VSV_QF_Y_M, &q->y_min, VSV_REF_F_YMIN);
+  TRY_SIG(f->y_max_m, VSV_QF_Y_M, &q->y_max, VSV_REF_F_YMAX);
+  if (q->y_min == INT32_MIN) return CFG_ERR(VSV_REF_F_YMIN);
+  if (!(q->y_max > q->y_min)) return CFG_ERR(VSV_REF_F_YMAX);
+  return VSV_OK;
+}
+
+int32_t vsv_vel_est_q_config_from_float(const vsv_vel_est_config_t *f,
+                                        vsv_vel_est_q_config_t *q) {
+  float a, b, den0, l1, l2;
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  if (!(isfinite(f->tick_s) && f->tick_s >= 1.0e-4f && f->tick_s <= 1.0e-2f)) {
+    return CFG_ERR(VSV_VEL_F_TICK);
+  }
+  if (f->mode != VSV_VEL_EST_FLOW && f->mode != VSV_VEL_EST_DIFF) return CFG_ERR(VSV_VEL_F_MODE);
+  if (!pos(f->S1_m2)) return CFG_ERR(VSV_VEL_F_S1);
+  if (!pos(f->S2_m2)) return CFG_ERR(VSV_VEL_F_S2);
+  if (!pos(f->V0_m3)) return CFG_ERR(VSV_VEL_F_V0);
+  if (!pos(f->beta_e_pa)) return CFG_ERR(VSV_VEL_F_BETA);
+  if (!pos(f->kq_m3_rad)) return CFG_ERR(VSV_VEL_F_KQ);
+  if (!pos(f->stroke_m)) return CFG_ERR(VSV_VEL_F_STROKE);
+  if (!pos(f->w0_rad_s) || !(f->w0_rad_s * f->tick_s < 0.5f)) return CFG_ERR(VSV_VEL_F_W0);
+  if (!(isfinite(f->zeta) && f->zeta >= 0.3f && f->zeta <= 3.0f)) return CFG_ERR(VSV_VEL_F_ZETA);
+  q->mode = (uint32_t)f->mode;
+  a = f->V0_m3 / f->S1_m2;
+  b = f->V0_m3 / f->S2_m2 + f->stroke_m;
+  den0 = f->S1_m2 * b + f->S2_m2 * a;
+  q->equal_areas = (f->S1_m2 == f->S2_m2) ? 1u : 0u;
+  if (q->equal_areas) {
+    TRY_GAIN(f->kq_m3_rad / f->S1_m2, VSV_QF_OMEGA_RAD_S, VSV_QF_V_M_S, &q->g_flow,
+             VSV_VEL_F_KQ);
+    q->r_y.k = 0;
+    q->r_y.shift = 0u;
+  } else {
+    TRY_GAIN(f->kq_m3_rad * (a + b) / den0, VSV_QF_OMEGA_RAD_S, VSV_QF_V_M_S, &q->g_flow,
+             VSV_VEL_F_KQ);
+    TRY_GAIN((f->S2_m2 - f->S1_m2) / den0, VSV_QF_Y_M, 28, &q->r_y, VSV_VEL_F_S2);
+  }
+  TRY_SIG(f->stroke_m, VSV_QF_Y_M, &q->stroke, VSV_VEL_F_STROKE);
+  /* the float estimator's constants, evaluated the same way */
+  l1 = 2.0f * f->zeta * f->w0_rad_s;
+  l2 = f->w0_rad_s * f->w0_rad_s;
+  TRY_GAIN(l1, VSV_QF_Y_M, VSV_QF_V_M_S, &q->l1, VSV_VEL_F_W0);
+  TRY_GAIN(f->tick_s, VSV_QF_V_M_S, VSV_QF_Y_M, &q->tick, VSV_VEL_F_TICK);
+  TRY_GAIN(f->tick_s * l2, VSV_QF_Y_M, VSV_QF_V_M_S, &q->tick_l2, VSV_VEL_F_W0);
+  return VSV_OK;
+}
+
+int32_t vsv_hti_q_config_from_float(const vsv_hti_config_t *f, vsv_hti_q_config_t *q) {
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  if (!pos(f->kh1_v_kgm)) return CFG_ERR(VSV_HTI_F_KH1);
+  if (!pos(f->kh2_v_s_kgm)) return CFG_ERR(VSV_HTI_F_KH2);
+  if (!pos(f->mass_kg)) return CFG_ERR(VSV_HTI_F_MASS);
+  TRY_GAIN(f->mass_kg, VSV_QF_Y_M, VSV_QF_Z11, &q->m_y, VSV_HTI_F_MASS);
+  TRY_GAIN(f->mass_kg, VSV_QF_V_M_S, VSV_QF_Z12, &q->m_v, VSV_HTI_F_MASS);
+  TRY_GAIN(f->kh1_v_kgm, VSV_QF_Z11, VSV_QF_VOLT_V, &q->kh1, VSV_HTI_F_KH1);
+  TRY_GAIN(f->kh2_v_s_kgm, VSV_QF_Z12, VSV_QF_VOLT_V, &q->kh2, VSV_HTI_F_KH2);
+  return VSV_OK;
+}
+
+int32_t vsv_smc_q_config_from_float(const vsv_smc_config_t *f, vsv_smc_q_config_t *q) {
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  if (!pos(f->ks1_v)) return CFG_ERR(VSV_SMC_F_KS1);
+  if (!pos(f->ks2)) return CFG_ERR(VSV_SMC_F_KS2);
+  if (!pos(f->ks3_s)) return CFG_ERR(VSV_SMC_F_KS3);
+  if (!pos(f->eps_kgm)) return CFG_ERR(VSV_SMC_F_EPS);
+  if (!pos(f->mass_kg)) return CFG_ERR(VSV_SMC_F_MASS);
+  TRY_GAIN(f->mass_kg, VSV_QF_Y_M, VSV_QF_Z11, &q->m_y, VSV_SMC_F_MASS);
+  TRY_GAIN(f->mass_kg, VSV_QF_V_M_S, VSV_QF_Z12, &q->m_v, VSV_SMC_F_MASS);
+  TRY_GAIN(f->ks2, VSV_QF_Z11, VSV_QF_Z11, &q->ks2, VSV_SMC_F_KS2);
+  TRY_GAIN(f->ks3_s, VSV_QF_Z12, VSV_QF_Z11, &q->ks3, VSV_SMC_F_KS3);
+  TRY_GAIN(f->ks1_v / f->eps_kgm, VSV_QF_Z11, VSV_QF_VOLT_V, &q->ks1_eps, VSV_SMC_F_EPS);
+  TRY_SIG(f->ks1_v, VSV_QF_VOLT_V, &q->ks1, VSV_SMC_F_KS1);
+  TRY_SIG(f->eps_kgm, VSV_QF_Z11, &q->eps, VSV_SMC_F_EPS);
+  if (q->eps <= 0) return CFG_ERR(VSV_SMC_F_EPS);
+  return VSV_OK;
+}
+
+int32_t vsv_controller_q_config_from_float(const vsv_controller_config_t *f,
+                                           vsv_controller_q_config_t *q) {
+  int32_t rc;
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  if (f->law != VSV_LAW_RC && f->law != VSV_LAW_SMC && f->law != VSV_LAW_HTI) {
+    return CFG_ERR(VSV_CTRL_F_LAW); /* RC-literal has no fixed-point twin */
+  }
+  if (f->ref.tick_s != f->tick_s || f->est.tick_s != f->tick_s ||
+      (f->law == VSV_LAW_RC && f->rc.tick_s != f->tick_s)) {
+    return CFG_ERR(VSV_CTRL_F_TICK_MISMATCH);
+  }
+  q->law = (uint32_t)f->law;
+  if (!pos(f->u_max_v)) return CFG_ERR(VSV_CTRL_F_UMAX);
+  TRY_SIG(f->u_max_v, VSV_QF_VOLT_V, &q->u_max, VSV_CTRL_F_UMAX);
+  TRY_SIG(f->y_min_m, VSV_QF_Y_M, &q->y_min, VSV_CTRL_F_YMIN);
+  TRY_SIG(f->y_max_m, VSV_QF_Y_M, &q->y_max, VSV_CTRL_F_YMAX);
+  if (!pos(f->force_max_n)) return CFG_ERR(VSV_CTRL_F_FMAX);
+  if (!pos(f->omega_max_rad_s)) return CFG_ERR(VSV_CTRL_F_WMAX);
+  TRY_SIG(f->force_max_n, VSV_QF_FORCE_N, &q->force_max, VSV_CTRL_F_FMAX);
+  TRY_SIG(f->omega_max_rad_s, VSV_QF_OMEGA_RAD_S, &q->omega_max, VSV_CTRL_F_WMAX);
+  if (q->y_min == INT32_MIN) return CFG_ERR(VSV_CTRL_F_YMIN);
+  if (q->y_max == INT32_MAX || !(q->y_max > q->y_min)) return CFG_ERR(VSV_CTRL_F_YMAX);
+  if (q->force_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_FMAX);
+  if (q->omega_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_WMAX);
+  rc = vsv_ref_q_config_from_float(&f->ref, &q->ref);
+  if (rc != VSV_OK) return rc;
+  rc = vsv_vel_est_q_config_from_float(&f->est, &q->est);
+  if (rc != VSV_OK) return rc;
+  if (f->law == VSV_LAW_RC) {
+    rc = vsv_rc_q_config_from_float(&f->rc, &q->rc);
+  } else if (f->law == VSV_LAW_SMC) {
+    rc = vsv_smc_q_config_from_float(&f->smc, &q->smc);
+  } else {
+    rc = vsv_hti_q_config_from_float(&f->hti, &q->hti);
+  }
+  return rc;
+}
+
+static int32_t sig_or_min(float x, int32_t frac) {
+  int32_t r = 0;
+  if (vsv_q_from_float(x, frac, &r) != VSV_OK) return INT32_MIN;
+  return r;
+}
+
+void vsv_meas_q_from_float(const vsv_meas_t *f, vsv_meas_q_t *q) {
+  q->y = sig_or_min(f->y_m, VSV_QF_Y_M);
+  q->force = sig_or_min(f->force_n, VSV_QF_FORCE_N);
+  q->omega = sig_or_min(f->omega_rad_s, VSV_QF_OMEGA_RAD_S);
+}
+
+static int32_t sig_sat(float x, int32_t frac) {
+  int32_t r = 0;
+  (void)vsv_q_from_float(x, frac, &r);
+  return r;
+}
+
+void vsv_law_in_q_from_float(const vsv_law_in_t *f, vsv_law_in_q_t *q) {
+  q->y = sig_sat(f->y_m, VSV_QF_Y_M);
+  q->ydot = sig_sat(f->ydot_m_s, VSV_QF_V_M_S);
+  q->force = sig_sat(f->force_n, VSV_QF_FORCE_N);
+  q->omega = sig_sat(f->omega_rad_s, VSV_QF_OMEGA_RAD_S);
+  q->ref.yd = sig_sat(f->ref.yd_m, VSV_QF_Y_M);
+  q->ref.yd_dot = sig_sat(f->ref.yd_dot_m_s, VSV_QF_V_M_S);
+  q->ref.yd_ddot = sig_sat(f->ref.yd_ddot_m_s2, VSV_QF_A_M_S2);
+  q->ref.yd_dddot = sig_sat(f->ref.yd_dddot_m_s3, VSV_QF_J_M_S3);
+}
+
+void vsv_ref_sample_q_to_float(const vsv_ref_q_sample_t *q, vsv_ref_sample_t *f) {
+  f->yd_m = vsv_q_to_float(q->yd, VSV_QF_Y_M);
+  f->yd_dot_m_s = vsv_q_to_float(q->yd_dot, VSV_QF_V_M_S);
+  f->yd_ddot_m_s2 = vsv_q_to_float(q->yd_ddot, VSV_QF_A_M_S2);
+  f->yd_dddot_m_s3 = vsv_q_to_float(q->yd_dddot, VSV_QF_J_M_S3);
+}
+
+/* RC: PRELIMINARY until the float RC body lands. */
+int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *q) {
+  if (f == NULL || q == NULL) return VSV_E_NULL;
+  q->eps[0] = q->eps[1] = q->eps[2] = 0;
+  return VSV_OK;
+}

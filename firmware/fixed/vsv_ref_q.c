@@ -1,0 +1,232 @@
+/* Fixed-point reference generator: see vsv_ref_q.h (twin of firmware/law/vsv_ref.c). */
+#include "vsv/vsv_ref_q.h"
+
+#include <stddef.h>
+
+#include "vsv/vsv_ref.h" /* config field numbers only */
+
+#define VSV_REF_Q_MAGIC 0x52455151u /* "REQQ" */
+#define CFG_ERR(f) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(f))
+/* Formats of the plan coefficients (vsv_ref_q.h). */
+#define QF_NV 7  /* ticks, speed limit */
+#define QF_NA2 16 /* ticks^2, acceleration limit (64-bit); sqrt gives 8 fraction bits */
+
+static int gain_ok(vsv_q_gain_t g) { return (g.k >= 0 && g.shift <= 62u) ? 1 : 0; }
+
+int32_t vsv_ref_q_init(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st, int32_t y0) {
+  uint32_t i;
+  if (cfg == NULL || st == NULL) return VSV_E_NULL;
+  st->magic = 0u;
+  if (cfg->tick.k <= 0 || !gain_ok(cfg->tick) || cfg->rate.k <= 0 || !gain_ok(cfg->rate)) {
+    return CFG_ERR(VSV_REF_F_TICK);
+  }
+  if (cfg->n_rise < 1u || cfg->n_max < cfg->n_rise) return CFG_ERR(VSV_REF_F_RISE);
+  if (cfg->kv.k <= 0 || !gain_ok(cfg->kv)) return CFG_ERR(VSV_REF_F_VMAX);
+  if (cfg->ka.k <= 0 || !gain_ok(cfg->ka)) return CFG_ERR(VSV_REF_F_AMAX);
+  if (cfg->y_min == INT32_MIN) return CFG_ERR(VSV_REF_F_YMIN);
+  if (!(cfg->y_max > cfg->y_min)) return CFG_ERR(VSV_REF_F_YMAX);
+  if (y0 < cfg->y_min || y0 > cfg->y_max) return VSV_E_RANGE;
+  st->c0 = y0;
+  st->b0 = 0u;
+  for (i = 0u; i < 8u; i++) st->p0[i] = 0;
+  for (i = 0u; i < 7u; i++) st->p1[i] = 0;
+  for (i = 0u; i < 6u; i++) st->p2[i] = 0;
+  for (i = 0u; i < 5u; i++) st->p3[i] = 0;
+  st->inv_t1.k = 0;
+  st->inv_t1.shift = 0u;
+  st->inv_t2 = st->inv_t1;
+  st->inv_t3 = st->inv_t1;
+  st->target = y0;
+  st->tau = 0;
+  st->tau_rem = 0u;
+  st->tau_dq = 0u;
+  st->tau_dr = 0u;
+  st->k = 0u;
+  st->n = 0u;
+  st->magic = VSV_REF_Q_MAGIC;
+  return VSV_OK;
+}
+
+static void ref_q_eval(const vsv_ref_q_state_t *st, vsv_ref_q_sample_t *out) {
+  int32_t tau, p;
+  int32_t i;
+  if (st->n == 0u || st->k >= st->n) {
+    out->yd = st->target;
+    out->yd_dot = 0;
+    out->yd_ddot = 0;
+    out->yd_dddot = 0;
+    return;
+  }
+  tau = st->tau;
+  p = st->p0[7];
+  for (i = 6; i >= 1; i--) p = vsv_q_add(st->p0[i], vsv_q31_mul(p, tau));
+  /* Q(31 - b0) * Q31 >> (31 - b0) = Q31 */
+  out->yd = vsv_q_add(st->c0, vsv_q_mul(p, tau, 31u - (uint32_t)st->b0));
+  p = st->p1[6];
+  for (i = 5; i >= 0; i--) p = vsv_q_add(st->p1[i], vsv_q31_mul(p, tau));
+  out->yd_dot = vsv_q_gain_apply(st->inv_t1, p);
+  p = st->p2[5];
+  for (i = 4; i >= 0; i--) p = vsv_q_add(st->p2[i], vsv_q31_mul(p, tau));
+  out->yd_ddot = vsv_q_gain_apply(st->inv_t2, p);
+  p = st->p3[4];
+  for (i = 3; i >= 0; i--) p = vsv_q_add(st->p3[i], vsv_q31_mul(p, tau));
+  out->yd_dddot = vsv_q_gain_apply(st->inv_t3, p);
+}
+
+int32_t vsv_ref_q_peek(const vsv_ref_q_config_t *cfg, const vsv_ref_q_state_t *st,
+                       vsv_ref_q_sample_t *out) {
+  if (cfg == NULL || st == NULL || out == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
+  ref_q_eval(st, out);
+  return VSV_OK;
+}
+
+int32_t vsv_ref_q_step(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
+                       vsv_ref_q_sample_t *out) {
+  int32_t rc = vsv_ref_q_peek(cfg, st, out);
+  if (rc != VSV_OK) return rc;
+  if (st->k < st->n) {
+    uint32_t tau = (uint32_t)st->tau + st->tau_dq;
+    st->k += 1u;
+    st->tau_rem += st->tau_dr;
+    if (st->tau_rem >= st->n) {
+      st->tau_rem -= st->n;
+      tau += 1u;
+    }
+    /* tau < 2^31 while k < n; at k == n it is 2^31 and never used */
+    st->tau = (st->k < st->n) ? (int32_t)tau : INT32_MAX;
+  }
+  return VSV_OK;
+}
+
+/* round(x / d) for d > 0, ties away from zero; |x| < 2^45 here, no overflow */
+static int64_t div_round(int64_t x, int64_t d) {
+  return (x >= 0) ? (x + d / 2) / d : -((-x + d / 2) / d);
+}
+
+static uint32_t umax3(uint32_t a, uint32_t b, uint32_t c) {
+  uint32_t m = (a > b) ? a : b;
+  return (m > c) ? m : c;
+}
+
+/* (x * g) in Q(f_out) from x in Q(f_in), as a 64-bit value (no 32-bit saturation), for the plan
+ * arithmetic. |result| is saturated at 2^46 (far beyond any admissible plan: +-32768 m in Q31)
+ * so that the integer combinations below cannot overflow. */
+#define PLAN_LIM ((int64_t)1 << 46)
+static int64_t plan_apply(vsv_q_gain_t g, int32_t x, int32_t f_in, int32_t f_out) {
+  int64_t p = (int64_t)x * (int64_t)g.k; /* |p| <= 2^62 */
+  int32_t s = (int32_t)g.shift + f_in - f_out;
+  if (s > 62) return 0;
+  if (s > 0) {
+    p = (p + ((int64_t)1 << (s - 1))) >> s;
+  } else if (s < 0) {
+    int32_t i;
+    for (i = 0; i < -s; i++) { /* bounded by 62 */
+      if (p > PLAN_LIM || p < -PLAN_LIM) break;
+      p *= 2;
+    }
+  }
+  if (p > PLAN_LIM) p = PLAN_LIM;
+  if (p < -PLAN_LIM) p = -PLAN_LIM;
+  return p;
+}
+
+static uint64_t mag64(int64_t x) { return (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x; }
+
+/* Block exponent of a coefficient array: the smallest b >= 0 with sum |a_i| < 2^(31 + b) in
+ * Q31, so that every Horner partial sum fits an int32 in Q(31 - b). */
+static uint32_t block_exp(const int64_t *a, int32_t n) {
+  uint64_t sum = 0u;
+  uint32_t b = 0u;
+  int32_t i;
+  for (i = 0; i < n; i++) sum += mag64(a[i]);
+  while (b < 31u && (sum >> (31u + b)) != 0u) b++; /* bounded */
+  return b;
+}
+
+/* round(a / 2^b) saturated to int32 */
+static int32_t to_block(int64_t a, uint32_t b) {
+  if (b > 0u) a = (a + ((int64_t)1 << (b - 1u))) >> b;
+  return vsv_q_sat64(a);
+}
+
+int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
+                             int32_t demand) {
+  vsv_ref_q_sample_t s;
+  int32_t dist, nv_q;
+  int64_t c[8], a[8], d64, e1, e2, e3;
+  uint32_t n_v, n_a, n, r, b;
+  uint64_t x;
+  vsv_q_gain_t T1, T2, T3, g, inv1, inv2, inv3;
+  int32_t i;
+  if (cfg == NULL || st == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
+  if (demand < cfg->y_min || demand > cfg->y_max) return VSV_E_RANGE;
+  ref_q_eval(st, &s);
+  dist = vsv_q_abs(vsv_q_sub(demand, s.yd));
+  /* speed limit: ceil(dist * 2.1875 / (v_max tick)) */
+  nv_q = vsv_q_gain_apply(cfg->kv, dist); /* ticks, Q24.7, >= 0 */
+  n_v = ((uint32_t)nv_q + ((1u << QF_NV) - 1u)) >> QF_NV;
+  /* acceleration limit: ceil(sqrt(dist * 7.5132 / a_max) / tick) */
+  x = (uint64_t)dist * (uint64_t)cfg->ka.k; /* both >= 0, < 2^62 */
+  if (cfg->ka.shift > 0u) x = (x + ((uint64_t)1 << (cfg->ka.shift - 1u))) >> cfg->ka.shift;
+  r = vsv_q_isqrt64(x); /* ticks, Q8 */
+  if ((uint64_t)r * (uint64_t)r < x) r += 1u;
+  n_a = (r + ((1u << (QF_NA2 / 2)) - 1u)) >> (QF_NA2 / 2);
+  n = umax3(cfg->n_rise, n_v, n_a);
+  if (n > cfg->n_max) n = cfg->n_max;
+  if (n < 1u) n = 1u;
+  /* time scalings of this plan (physical gains) */
+  T1 = vsv_q_gain_norm((int64_t)cfg->tick.k * (int64_t)n, (int32_t)cfg->tick.shift);
+  T2 = vsv_q_gain_mul(T1, T1);
+  T3 = vsv_q_gain_mul(T2, T1);
+  inv1 = vsv_q_gain_div_u32(cfg->rate, n);
+  inv2 = vsv_q_gain_mul(inv1, inv1);
+  inv3 = vsv_q_gain_mul(inv2, inv1);
+  /* Coefficients c_i [m per tau^i] in Q31, 64-bit. The first ones carry the current
+   * derivatives: c1 = yd' T, c2 = yd'' T^2 / 2, c3 = yd''' T^3 / 6. */
+  c[0] = 0;
+  c[1] = plan_apply(T1, s.yd_dot, VSV_QF_V_M_S, VSV_QF_Y_M);
+  g = T2;
+  g.shift = (uint8_t)(g.shift + 1u); /* T^2 / 2 */
+  c[2] = plan_apply(g, s.yd_ddot, VSV_QF_A_M_S2, VSV_QF_Y_M);
+  c[3] = plan_apply(vsv_q_gain_div_u32(T3, 6u), s.yd_dddot, VSV_QF_J_M_S3, VSV_QF_Y_M);
+  /* End conditions p(1) = demand and zero first, second and third derivatives at tau = 1
+   * (the float generator's inverse of the 4x4 system), formed exactly in 64 bits, scaled by
+   * 6 or 2 so that every coefficient is an integer combination, then rounded once. */
+  d64 = ((int64_t)demand - (int64_t)s.yd) - (c[1] + c[2] + c[3]);
+  e1 = -(c[1] + 2 * c[2] + 3 * c[3]);
+  e2 = -(2 * c[2] + 6 * c[3]);
+  e3 = -(6 * c[3]);
+  c[4] = div_round(210 * d64 - 90 * e1 + 15 * e2 - e3, 6);   /* 35d - 15e1 + 2.5e2 - e3/6 */
+  c[5] = div_round(-168 * d64 + 78 * e1 - 14 * e2 + e3, 2);  /* -84d + 39e1 - 7e2 + e3/2 */
+  c[6] = div_round(140 * d64 - 68 * e1 + 13 * e2 - e3, 2);   /* 70d - 34e1 + 6.5e2 - e3/2 */
+  c[7] = div_round(-120 * d64 + 60 * e1 - 12 * e2 + e3, 6);  /* -20d + 10e1 - 2e2 + e3/6 */
+  /* Per-plan block formats: P_j in Q(31 - b_j), b_j chosen from the plan's own coefficients
+   * (a 5 mm step keeps all 31 fraction bits; a full-stroke step loses a few). */
+  for (i = 0; i < 7; i++) a[i] = c[i + 1];
+  b = block_exp(a, 7);
+  st->b0 = (uint8_t)b;
+  for (i = 0; i < 8; i++) st->p0[i] = (i == 0) ? 0 : to_block(c[i], b);
+  for (i = 0; i < 7; i++) a[i] = (int64_t)(i + 1) * c[i + 1];
+  b = block_exp(a, 7);
+  for (i = 0; i < 7; i++) st->p1[i] = to_block(a[i], b);
+  st->inv_t1 = vsv_q_gain_retarget(inv1, 31 - (int32_t)b, VSV_QF_V_M_S);
+  for (i = 0; i < 6; i++) a[i] = (int64_t)((i + 2) * (i + 1)) * c[i + 2];
+  b = block_exp(a, 6);
+  for (i = 0; i < 6; i++) st->p2[i] = to_block(a[i], b);
+  st->inv_t2 = vsv_q_gain_retarget(inv2, 31 - (int32_t)b, VSV_QF_A_M_S2);
+  for (i = 0; i < 5; i++) a[i] = (int64_t)((i + 3) * (i + 2) * (i + 1)) * c[i + 3];
+  b = block_exp(a, 5);
+  for (i = 0; i < 5; i++) st->p3[i] = to_block(a[i], b);
+  st->inv_t3 = vsv_q_gain_retarget(inv3, 31 - (int32_t)b, VSV_QF_J_M_S3);
+  st->c0 = s.yd;
+  st->target = demand;
+  st->k = 0u;
+  st->n = n;
+  st->tau = 0;
+  st->tau_rem = 0u;
+  st->tau_dq = (uint32_t)(((uint64_t)1 << 31) / n);
+  st->tau_dr = (uint32_t)(((uint64_t)1 << 31) % n);
+  return VSV_OK;
+}

@@ -1,0 +1,100 @@
+/**
+ * @file vsv_controller_q.h
+ * @brief The fixed-point actuator controller: the integer twin of vsv_controller.h
+ *        (reference generator + velocity estimator + RC, SMC or HTI + voltage clip +
+ *        measurement checks), same call sequence, same timing, same fault behaviour.
+ *
+ * Integration (one actuator, one tick), exactly as vsv_controller.h but with Q values:
+ *     vsv_controller_q_config_t cfg;  // host: vsv_controller_q_config_from_float() from the
+ *                                     // float config (vsv_q_convert.h); MCU: a const table
+ *     vsv_controller_q_init(&cfg, &st, y0);            // y0 Q0.31 m
+ *     vsv_controller_q_set_demand(&cfg, &st, d);       // d  Q0.31 m
+ *     every tick: vsv_controller_q_step(&cfg, &st, &meas_q, &out);  apply out.u (Q14.17 V)
+ *
+ * Each step (order and semantics of vsv_controller.c):
+ *  0. the reference advances one tick (also on a fault: time goes on);
+ *  1. measurement checks: y outside [y_min, y_max], |force| > force_max or
+ *     |omega| > omega_max -> VSV_STATUS_FAULT_MEAS_RANGE, u = 0 V, estimator not updated,
+ *     returns VSV_OK; not latched. NaN cannot occur in integers; the host converter
+ *     (vsv_meas_q_from_float) maps a non-finite float measurement to INT32_MIN, which every
+ *     valid config rejects as out of range (init requires y_min > INT32_MIN, force_max and
+ *     omega_max < INT32_MAX), so a NaN sensor value is a range fault here, not MEAS_NAN;
+ *  2. the velocity estimator (vsv_vel_est_q.h); a saturated estimate ->
+ *     VSV_STATUS_FAULT_INTERNAL and 0 V (the float twin's non-finite check);
+ *  3.-4. the law (vsv_rc_q.h, vsv_smc_q.h, vsv_hti_q.h), Q14.17 V; a law that saturated its
+ *     own output at the Q14.17 limit (|u| = 16384 V) is still only a voltage: it is clipped;
+ *  5. |u| > u_max -> VSV_STATUS_SATURATED, u = +-u_max. |out.u| <= u_max always.
+ *  RC: VSV_STATUS_BOUNDARY_LAYER when all |mu_i| <= eps_i (as the float controller).
+ *
+ * Laws: VSV_LAW_RC, VSV_LAW_SMC, VSV_LAW_HTI of vsv_controller.h. VSV_LAW_RC_LITERAL has no
+ * fixed-point twin (it diverges by design, docs/control-law.md): init returns
+ * VSV_E_CONFIG_BASE - VSV_CTRL_F_LAW for it.
+ *
+ * Scaling of every field: vsv_q_scaling.h. No floating point anywhere in vsv_law_q.
+ * Ownership / threads, complexity: as vsv_controller.h.
+ */
+#ifndef VSV_CONTROLLER_Q_H
+#define VSV_CONTROLLER_Q_H
+
+#include <stdint.h>
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_q.h"
+#include "vsv/vsv_ref_q.h"
+#include "vsv/vsv_vel_est_q.h"
+#include "vsv/vsv_hti_q.h"
+#include "vsv/vsv_smc_q.h"
+#include "vsv/vsv_rc_q.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** One tick's measurements in Q-format (twin of vsv_meas_t). */
+typedef struct {
+  int32_t y;      /**< rod position, Q0.31 m */
+  int32_t force;  /**< S1 P1 - S2 P2, Q19.12 N */
+  int32_t omega;  /**< motor speed, Q12.19 rad/s */
+} vsv_meas_q_t;
+
+typedef struct {
+  uint32_t law;              /**< vsv_law_kind_t: VSV_LAW_RC, VSV_LAW_SMC or VSV_LAW_HTI */
+  int32_t u_max;             /**< Q14.17 V, > 0 */
+  int32_t y_min;             /**< Q0.31 m, > INT32_MIN */
+  int32_t y_max;             /**< Q0.31 m, > y_min, < INT32_MAX */
+  int32_t force_max;         /**< Q19.12 N, 0 < force_max < INT32_MAX */
+  int32_t omega_max;         /**< Q12.19 rad/s, 0 < omega_max < INT32_MAX */
+  vsv_ref_q_config_t ref;
+  vsv_vel_est_q_config_t est;
+  vsv_rc_q_config_t rc;
+  vsv_smc_q_config_t smc;
+  vsv_hti_q_config_t hti;
+} vsv_controller_q_config_t;
+
+typedef struct {
+  vsv_ref_q_state_t ref;
+  vsv_vel_est_q_state_t est;
+  vsv_rc_q_state_t rc;
+  uint32_t ticks;
+  int32_t u_prev;            /**< previous output, Q14.17 V */
+  uint32_t magic;
+} vsv_controller_q_state_t;
+
+typedef struct {
+  int32_t u;                 /**< voltage, Q14.17 V, |u| <= u_max */
+  uint32_t status;           /**< VSV_STATUS_* bits */
+  vsv_ref_q_sample_t ref;    /**< reference sample of this tick */
+  int32_t ydot_est;          /**< velocity estimate, Q4.27 m/s */
+  int32_t u_unsat;           /**< law output before the clip, Q14.17 V (0 on a fault) */
+} vsv_controller_q_out_t;
+
+int32_t vsv_controller_q_init(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
+                              int32_t y0);
+int32_t vsv_controller_q_set_demand(const vsv_controller_q_config_t *cfg,
+                                    vsv_controller_q_state_t *st, int32_t demand);
+int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
+                              const vsv_meas_q_t *meas, vsv_controller_q_out_t *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_CONTROLLER_Q_H */

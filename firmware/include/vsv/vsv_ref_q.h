@@ -1,0 +1,108 @@
+/**
+ * @file vsv_ref_q.h
+ * @brief Fixed-point reference generator and per-tick law input: the integer twin of
+ *        vsv_ref.h (same trajectory, same C3 re-planning, same limits, same timing).
+ *
+ * Trajectory (as vsv_ref.h): a degree-7 polynomial in tau = k / n from the current sample to
+ * rest at the demand; duration n ticks = max(n_rise, ceil(2.1875 |D| / (v_max tick)),
+ * ceil(sqrt(7.5132 |D| / a_max) / tick)), clamped to [1, n_max] (n_max = ceil(1000 s / tick)).
+ *
+ * Scaling (vsv_q_scaling.h) and overflow:
+ *  - samples: yd Q0.31 m, yd' Q4.27 m/s, yd'' Q8.23 m/s^2, yd''' Q14.17 m/s^3 (saturating);
+ *  - tau = floor(k 2^31 / n) in Q0.31, exact, kept incrementally (no division per tick);
+ *  - plan coefficients (metres per tau^i) c_i and those of the derivative polynomials
+ *    (i c_i, i(i-1) c_i, i(i-1)(i-2) c_i) are formed exactly in 64-bit Q31 (limited to
+ *    +-2^46 LSB = +-32768 m), then each array is stored in a per-plan block format
+ *    Q(b).(31-b) whose exponent b is the smallest that makes every Horner partial sum fit
+ *    (sum |a_i| < 2^(31+b)): a 5 mm step keeps 31 fraction bits, a full stroke a few less.
+ *    The format is fixed for the whole plan (decided at set_demand, not per tick);
+ *  - the time scalings T, T^2/2, T^3/6, 1/T, 1/T^2, 1/T^3 are run-time gains (vsv_q_gain_t,
+ *    normalised mantissa, relative error <= 2^-30) computed once per plan;
+ *  - Horner evaluation with rounding Q31 multiplies (<= 0.5 LSB per step), 4 polynomials,
+ *    26 multiplies + 3 gain applications per tick; the plan costs one isqrt (32 iterations)
+ *    and a handful of 64-bit divisions, once per demand.
+ * Precision against the float generator: tests/fixed (max |yd_q - yd_f| etc. printed).
+ * The duration's ceil() is computed from a fixed-point product and may differ from the float
+ * generator's by one tick when the exact value is an integer (documented in fixed-point.md).
+ *
+ * Ownership / threads: as vsv_ref.h. Complexity O(1) per tick; set_demand O(1) bounded.
+ */
+#ifndef VSV_REF_Q_H
+#define VSV_REF_Q_H
+
+#include <stdint.h>
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_q.h"
+#include "vsv/vsv_q_scaling.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Integer configuration (built on the host from vsv_ref_config_t, vsv_q_convert.h). */
+typedef struct {
+  uint32_t n_rise;        /**< ceil(rise_time_s / tick_s) ticks (>= 1) */
+  uint32_t n_max;         /**< ceil(1000 s / tick_s) ticks */
+  vsv_q_gain_t kv;        /**< |D| [Q0.31 m] -> ticks in Q24.7: 2.1875 / (v_max tick) */
+  vsv_q_gain_t ka;        /**< |D| [Q0.31 m] -> ticks^2 in Q(2*8) (64-bit): 7.5132 / (a_max tick^2) */
+  vsv_q_gain_t tick;      /**< tick_s, physical gain (value = k 2^-shift) [s] */
+  vsv_q_gain_t rate;      /**< 1 / tick_s, physical gain [1/s] */
+  int32_t y_min;          /**< lowest admissible demand, Q0.31 m */
+  int32_t y_max;          /**< highest admissible demand, Q0.31 m */
+} vsv_ref_q_config_t;
+
+typedef struct {
+  int32_t yd;       /**< Q0.31 m */
+  int32_t yd_dot;   /**< Q4.27 m/s */
+  int32_t yd_ddot;  /**< Q8.23 m/s^2 */
+  int32_t yd_dddot; /**< Q14.17 m/s^3 */
+} vsv_ref_q_sample_t;
+
+typedef struct {
+  int32_t c0;            /**< yd at the start of the plan, Q0.31 m */
+  int32_t p0[8];         /**< c_i [m], Q(31-b0).b0 block format (p0[0] unused: c0 above) */
+  int32_t p1[7];         /**< (i+1) c_{i+1}, plan block format */
+  int32_t p2[6];         /**< (i+2)(i+1) c_{i+2}, plan block format */
+  int32_t p3[5];         /**< (i+3)(i+2)(i+1) c_{i+3}, plan block format */
+  vsv_q_gain_t inv_t1;   /**< 1/T  : p1 format -> Q4.27 */
+  vsv_q_gain_t inv_t2;   /**< 1/T^2: p2 format -> Q8.23 */
+  vsv_q_gain_t inv_t3;   /**< 1/T^3: p3 format -> Q14.17 */
+  uint8_t b0;            /**< block exponent of p0: format Q(b0).(31-b0) */
+  int32_t target;        /**< demand of the plan, Q0.31 m */
+  int32_t tau;           /**< floor(k 2^31 / n), Q0.31 */
+  uint32_t tau_rem;      /**< k 2^31 mod n */
+  uint32_t tau_dq;       /**< floor(2^31 / n) */
+  uint32_t tau_dr;       /**< 2^31 mod n */
+  uint32_t k;            /**< ticks since the plan started (saturates at n) */
+  uint32_t n;            /**< ticks of the plan */
+  uint32_t magic;
+} vsv_ref_q_state_t;
+
+/** Validates cfg (n_rise >= 1, n_max >= n_rise, y_min < y_max, gains non-negative) and sets
+ *  the reference at rest at y0 (Q0.31, inside [y_min, y_max], else VSV_E_RANGE). Config
+ *  errors: VSV_E_CONFIG_BASE - VSV_REF_F_* of vsv_ref.h. */
+int32_t vsv_ref_q_init(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st, int32_t y0);
+
+/** New demand (Q0.31 m); plans from the current sample. VSV_E_RANGE outside [y_min, y_max]
+ *  (state unchanged). */
+int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
+                             int32_t demand);
+
+int32_t vsv_ref_q_peek(const vsv_ref_q_config_t *cfg, const vsv_ref_q_state_t *st,
+                       vsv_ref_q_sample_t *out);
+int32_t vsv_ref_q_step(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
+                       vsv_ref_q_sample_t *out);
+
+/** Per-tick input of every fixed-point law (twin of vsv_law_in_t). */
+typedef struct {
+  int32_t y;                /**< measured rod position, Q0.31 m */
+  int32_t ydot;             /**< rod velocity (estimate), Q4.27 m/s */
+  int32_t force;            /**< measured S1 P1 - S2 P2, Q19.12 N */
+  int32_t omega;            /**< measured motor speed, Q12.19 rad/s */
+  vsv_ref_q_sample_t ref;   /**< reference sample of this tick */
+} vsv_law_in_q_t;
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_REF_Q_H */
