@@ -16,3 +16,11 @@ add_test(NAME codec_dbc_cantools
 add_test(NAME codec_regenerate_unchanged
     COMMAND ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_regen.py --root ${VSV_SOURCE_DIR})
 set_tests_properties(codec_dbc_cantools codec_regenerate_unchanged PROPERTIES LABELS sil)
+
+# Node logic (frames <-> controller), label sil.
+if(TARGET vsv_node)
+  vsv_add_gtest(vsv_node_test LABEL sil
+      SOURCES node_test.cpp
+      LIBS vsv_node vsv_node_internal_headers)
+  vsv_host_flags(vsv_node_test)
+endif()

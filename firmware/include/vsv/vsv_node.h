@@ -1,0 +1,247 @@
+/**
+ * @file vsv_node.h
+ * @brief The FADEC actuator-controller node: CAN frames in, controller, CAN frames out.
+ *
+ * Pure C99, no OS: the port (vsv_port.h) hands the node every received frame and a tick, the
+ * node hands back the frames to send. Frames: vsv_codec.h / docs/can-protocol.md.
+ *
+ * Integration (the port's main loop, identical on the MCU, on Linux and in the SIL):
+ * @code
+ *   static vsv_node_config_t cfg;     // ctrl = the controller config, + the node's fields
+ *   static vsv_node_state_t st;
+ *   vsv_node_init(&cfg, &st);
+ *   for (;;) {
+ *     while (vsv_port_receive(&f) == 1) vsv_node_on_frame(&cfg, &st, &f);
+ *     if (vsv_port_tick_take() > 0) {
+ *       vsv_node_output_t out;
+ *       vsv_node_tick(&cfg, &st, &out);
+ *       for (i = 0; i < out.count; ++i) vsv_port_send(&out.frames[i]);
+ *     }
+ *   }
+ * @endcode
+ * Lockstep (SIL): the plant publishes the sensor frames of tick k, the harness delivers them
+ * (and any FADEC frame) with vsv_node_on_frame, then calls vsv_node_tick once; the node
+ * answers with VSV_CMD for tick k. Time comes only from the frames and from the number of
+ * vsv_node_tick calls, never from a clock: same frames in the same order => same frames out.
+ *
+ * Per tick (vsv_node_tick):
+ *  1. Sensor set: complete when EHA_POS, EHA_FORCE and EHA_SPEED were each accepted by the
+ *     E2E check (vsv_e2e.h) and decoded since the last consumed set, carry the same Tick T,
+ *     none has SensorFault = 1, and T is newer than the last consumed set (T - last mod 2^16
+ *     in 1..32767). Each sensor keeps only its newest accepted frame.
+ *  2. A new FADEC_DMD demand (a value different from the one applied) is passed to
+ *     vsv_controller_set_demand in ACTIVE; a rejected demand keeps the old one
+ *     (VSV_NODE_ST_DEMAND_REJECTED).
+ *  3. Mode logic:
+ *       INIT     --(FADEC requests ACTIVE, a demand was received, complete set this tick,
+ *                   vsv_controller_init(y0 = measured position) and set_demand succeed)--> ACTIVE
+ *       ACTIVE   --(FADEC requests STANDBY)--> INIT
+ *       ACTIVE   --(timeout rule, or a controller error return)--> FAILSAFE  (latched)
+ *       FAILSAFE --(FADEC requests STANDBY)--> INIT
+ *     INIT and FAILSAFE send 0 V with DriveEnable = 0; FAILSAFE also sets the fault bit
+ *     VSV_NODE_ST_FAILSAFE and the cause (SENSOR_TIMEOUT / FADEC_TIMEOUT / CTRL_ERROR).
+ *  4. ACTIVE with a complete set: vsv_controller_step on its measurements; the command is the
+ *     controller's u_v (a tick whose controller status has a VSV_STATUS_FAULT_MASK bit gives
+ *     the controller's safe 0 V and counts as a missed tick for the timeout rule).
+ *  5. VSV_CMD every tick in every mode; VSV_STATUS every status_period_ticks ticks and in
+ *     every tick whose mode differs from the previous tick's.
+ *
+ * Timeout rule (N = sensor_timeout_ticks, M = fadec_timeout_ticks, both from the config):
+ *  - Sensors: in ACTIVE, a tick without a complete valid set (missing, late, E2E-rejected,
+ *    undecodable, SensorFault, mismatched Tick) holds the last command (same voltage, same
+ *    DriveEnable, Tick = previous + 1, VSV_NODE_ST_HOLDING) for up to N consecutive ticks;
+ *    the (N+1)-th consecutive such tick sends 0 V and enters FAILSAFE (SENSOR_TIMEOUT).
+ *    N = 0: the first missed tick fails safe. A tick with a complete set resets the count.
+ *  - FADEC: in ACTIVE, the law keeps tracking the last demand while the FADEC is silent; the
+ *    (M+1)-th consecutive tick without an accepted FADEC_DMD enters FAILSAFE
+ *    (FADEC_TIMEOUT). M = 0 disables the FADEC watchdog (bench use, e.g. demands typed with
+ *    cansend); then the last demand is tracked for ever.
+ *  - On entering FAILSAFE the sensor E2E receivers and the last set tick are reset, so a
+ *    restarted sensor interface is accepted again (after the FADEC's STANDBY).
+ *
+ * Status word (VSV_STATUS.StatusWord, and vsv_node_output_t.status): bits 0..15 the OR of
+ * the controller's status bits (vsv_common.h) since the last VSV_STATUS frame; bits 16..31
+ * below. EVENT bits accumulate since the last VSV_STATUS frame and are cleared when one is
+ * sent; STATE bits show the state of this tick.
+ *
+ * Config errors: vsv_node_init returns VSV_E_CONFIG_BASE - field: fields 1..199 are the
+ * controller's (vsv_controller.h), 201.. the node's (VSV_NODE_F_*). vsv_node_config_field_name
+ * names either.
+ *
+ * Cost: vsv_node_on_frame O(1): one E2E check (10 CRC table look-ups) + one decode.
+ * vsv_node_tick O(1): one vsv_controller_step (+ set_demand / init on changes) and one or two
+ * frame encodings. No heap, no recursion, no loops except over the 3 sensors and <= 8 bytes.
+ * Thread safety: not re-entrant on one state; call on_frame and tick from the same context
+ * (the port's main loop), never from an interrupt. Ownership: config and state caller-owned;
+ * the config must stay unchanged between init and the last call.
+ */
+#ifndef VSV_NODE_H
+#define VSV_NODE_H
+
+#include <stdint.h>
+
+#include "vsv/vsv_can_frame.h"
+#include "vsv/vsv_codec.h"
+#include "vsv/vsv_common.h"
+#include "vsv/vsv_controller.h"
+#include "vsv/vsv_e2e.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Status word bits 16..31 (node) ----------------------------------------------------- */
+#define VSV_NODE_ST_SENSOR_MISSING (1u << 16)  /**< EVENT: a tick without a complete valid set */
+#define VSV_NODE_ST_E2E_REJECTED (1u << 17)    /**< EVENT: a frame failed E2E (CRC, length,
+                                                    repeated, wrong sequence) */
+#define VSV_NODE_ST_FRAMES_LOST (1u << 18)     /**< EVENT: counter jump accepted (OK_SOME_LOST) */
+#define VSV_NODE_ST_DECODE_ERROR (1u << 19)    /**< EVENT: a frame with raw values out of range */
+#define VSV_NODE_ST_SENSOR_FAULT (1u << 20)    /**< EVENT: a sensor frame had SensorFault = 1 */
+#define VSV_NODE_ST_DEMAND_REJECTED (1u << 21) /**< EVENT: set_demand / activation refused */
+#define VSV_NODE_ST_FADEC_SILENT (1u << 22)    /**< STATE: no FADEC_DMD accepted this tick and
+                                                    the FADEC watchdog is counting */
+#define VSV_NODE_ST_HOLDING (1u << 23)         /**< STATE: this tick's command is a held one */
+#define VSV_NODE_ST_FAILSAFE (1u << 24)        /**< STATE: mode FAILSAFE (the fault bit) */
+#define VSV_NODE_ST_SENSOR_TIMEOUT (1u << 25)  /**< STATE: FAILSAFE cause: sensor timeout */
+#define VSV_NODE_ST_FADEC_TIMEOUT (1u << 26)   /**< STATE: FAILSAFE cause: FADEC silence */
+#define VSV_NODE_ST_CTRL_ERROR (1u << 27)      /**< STATE: FAILSAFE cause: controller error */
+#define VSV_NODE_ST_EVENT_MASK (VSV_NODE_ST_SENSOR_MISSING | VSV_NODE_ST_E2E_REJECTED | \
+                                VSV_NODE_ST_FRAMES_LOST | VSV_NODE_ST_DECODE_ERROR | \
+                                VSV_NODE_ST_SENSOR_FAULT | VSV_NODE_ST_DEMAND_REJECTED)
+
+/** Node modes (= VSV_STATUS.Mode). */
+typedef enum {
+  VSV_NODE_MODE_INIT = 0,    /**< drive off, waiting for the FADEC's ACTIVE request */
+  VSV_NODE_MODE_ACTIVE = 1,  /**< closed-loop control */
+  VSV_NODE_MODE_FAILSAFE = 2 /**< drive off, fault latched until the FADEC requests STANDBY */
+} vsv_node_mode_t;
+
+/** vsv_node_on_frame: the frame is not one the node consumes (own frames, EHA_PRESS,
+ *  unknown ids). Not an error. */
+#define VSV_NODE_IGNORED 1
+
+/** Most frames one vsv_node_tick produces (VSV_CMD + VSV_STATUS). */
+#define VSV_NODE_TX_MAX 2u
+
+/** Config field numbers (VSV_E_CONFIG_BASE - field). */
+enum {
+  VSV_NODE_F_SENSOR_TIMEOUT = 201,
+  VSV_NODE_F_FADEC_TIMEOUT = 202,
+  VSV_NODE_F_STATUS_PERIOD = 203,
+  VSV_NODE_F_MAX_DELTA = 204,
+  VSV_NODE_F_UMAX_FRAME = 205 /**< ctrl.u_max_v above the VSV_CMD range (300 V) */
+};
+
+/** Node configuration (const, caller-owned). */
+typedef struct {
+  vsv_controller_config_t ctrl;   /**< the controller (vsv_controller.h) */
+  uint16_t sensor_timeout_ticks;  /**< N: held ticks before FAILSAFE, 0..1000 */
+  uint16_t fadec_timeout_ticks;   /**< M: silent ticks before FAILSAFE, 0 (off)..60000 */
+  uint8_t status_period_ticks;    /**< VSV_STATUS period [ticks], 1..255 */
+  uint8_t max_delta_counter;      /**< E2E: largest accepted counter jump, 1..14 */
+} vsv_node_config_t;
+
+/** Defaults at a 1 ms tick: N = 5 (5 ms hold), M = 50 (the FADEC sends every 10 ms: 5
+ *  frames lost), status every 10 ticks, max_delta_counter 3 (2 frames lost accepted). */
+#define VSV_NODE_DEFAULT_SENSOR_TIMEOUT_TICKS 5u
+#define VSV_NODE_DEFAULT_FADEC_TIMEOUT_TICKS 50u
+#define VSV_NODE_DEFAULT_STATUS_PERIOD_TICKS 10u
+#define VSV_NODE_DEFAULT_MAX_DELTA_COUNTER 3u
+
+/** Index of the sensors in vsv_node_state_t. */
+enum { VSV_NODE_SENSOR_POS = 0, VSV_NODE_SENSOR_FORCE = 1, VSV_NODE_SENSOR_SPEED = 2,
+       VSV_NODE_SENSOR_COUNT = 3 };
+
+/** Latest accepted frame of one sensor. */
+typedef struct {
+  float value;      /**< y_m, force_n or omega_rad_s */
+  uint16_t tick;    /**< its Tick */
+  uint8_t fresh;    /**< 1: accepted since the last consumed set */
+  uint8_t fault;    /**< its SensorFault */
+} vsv_node_sample_t;
+
+/** Diagnostic counters (saturating). */
+typedef struct {
+  uint32_t ticks;            /**< vsv_node_tick calls */
+  uint32_t rx_accepted;      /**< frames accepted and used */
+  uint32_t rx_rejected;      /**< frames rejected (E2E or decode) */
+  uint32_t ticks_held;       /**< ticks with a held command */
+} vsv_node_counters_t;
+
+/** Node state (caller-owned; initialise with vsv_node_init). Only the node writes it. */
+typedef struct {
+  vsv_controller_state_t ctrl;
+  vsv_e2e_rx_t rx_sensor[VSV_NODE_SENSOR_COUNT];
+  vsv_e2e_rx_t rx_dmd;
+  vsv_e2e_tx_t tx_cmd;
+  vsv_e2e_tx_t tx_status;
+  vsv_node_sample_t sample[VSV_NODE_SENSOR_COUNT];
+  float demand_m;            /**< last demand received from the FADEC [m] */
+  float demand_applied_m;    /**< demand last accepted by the controller [m] */
+  float u_last_v;            /**< voltage of the last command sent [V] */
+  uint32_t ctrl_status_acc;  /**< controller status bits since the last VSV_STATUS */
+  uint32_t events;           /**< node EVENT bits since the last VSV_STATUS */
+  uint32_t failsafe_cause;   /**< SENSOR_TIMEOUT / FADEC_TIMEOUT / CTRL_ERROR while FAILSAFE */
+  vsv_node_counters_t counters;
+  uint16_t last_set_tick;    /**< Tick of the last consumed set */
+  uint16_t cmd_tick;         /**< Tick of the last VSV_CMD sent */
+  uint16_t missed_ticks;     /**< consecutive ticks without a valid set (ACTIVE) */
+  uint16_t fadec_silent_ticks; /**< consecutive ticks without an accepted FADEC_DMD */
+  uint8_t has_last_set;
+  uint8_t has_demand;        /**< a FADEC_DMD was accepted since init */
+  uint8_t dmd_fresh;         /**< a FADEC_DMD was accepted since the last tick */
+  uint8_t mode_request;      /**< VSV_CODEC_MODE_REQ_* of the last FADEC_DMD */
+  uint8_t mode;              /**< vsv_node_mode_t */
+  uint8_t prev_mode;         /**< mode of the previous tick */
+  uint8_t drive_last;        /**< DriveEnable of the last command sent */
+  uint8_t status_countdown;  /**< ticks until the next periodic VSV_STATUS */
+  int32_t last_rx_result;    /**< result of the last vsv_node_on_frame (tests, diagnostics) */
+  int32_t last_e2e;          /**< vsv_e2e_check result of the last checked frame */
+  uint32_t magic;
+} vsv_node_state_t;
+
+/** What one tick produced. */
+typedef struct {
+  vsv_can_frame_t frames[VSV_NODE_TX_MAX]; /**< frames[0] = VSV_CMD, then VSV_STATUS if sent */
+  uint8_t count;             /**< number of frames to send, 1..2 */
+  uint8_t mode;              /**< vsv_node_mode_t after this tick */
+  uint8_t drive_enable;      /**< the command's DriveEnable */
+  uint8_t ran_law;           /**< 1: vsv_controller_step ran this tick (ctrl is valid) */
+  uint16_t tick;             /**< the command's Tick */
+  float u_v;                 /**< the command's voltage [V] (before 0.1 mV quantisation) */
+  uint32_t status;           /**< status word of this tick (as VSV_STATUS would send it) */
+  vsv_controller_out_t ctrl; /**< the controller's output (reference, estimate) if ran_law */
+} vsv_node_output_t;
+
+/** Validates cfg (node fields and, through vsv_controller_init at ref.y_min_m, the
+ *  controller's) and starts the node in INIT. Returns VSV_OK, VSV_E_NULL or
+ *  VSV_E_CONFIG_BASE - field. */
+int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st);
+
+/** Consumes one received frame. Returns VSV_OK (accepted), VSV_NODE_IGNORED (not a frame the
+ *  node consumes), VSV_E_FRAME (rejected by the E2E check: st->last_e2e says why), a
+ *  VSV_CODEC_E_* decode error (rejected), VSV_E_NULL or VSV_E_STATE. A rejected frame
+ *  changes nothing but the diagnostics. O(1). */
+int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                          const vsv_can_frame_t *frame);
+
+/** One control tick (see the file comment). Fills *out (always at least VSV_CMD). Returns
+ *  VSV_OK, VSV_E_NULL or VSV_E_STATE (then out->count = 0). O(1). */
+int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                      vsv_node_output_t *out);
+
+/** Fills a config's node fields with the VSV_NODE_DEFAULT_* values (ctrl untouched). */
+int32_t vsv_node_config_defaults(vsv_node_config_t *cfg);
+
+/** Name of the field of a vsv_node_init config error: a node field ("sensor_timeout_ticks",
+ *  ...) or, for 1..199, the controller's name (vsv_controller_config_field_name, e.g.
+ *  "ref.rise_time_s", relative to cfg.ctrl); "" if the code is not a config error. */
+const char *vsv_node_config_field_name(int32_t code);
+
+/** "INIT", "ACTIVE", "FAILSAFE" or "?". */
+const char *vsv_node_mode_name(uint8_t mode);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* VSV_NODE_H */

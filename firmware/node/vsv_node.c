@@ -1,0 +1,430 @@
+/* FADEC actuator-controller node logic. The manual is vsv/vsv_node.h. */
+#include "vsv/vsv_node.h"
+
+#include <string.h>
+
+#include "vsv_node_internal.h"
+
+#define VSV_NODE_MAGIC 0x4E4F4445u /* "NODE" */
+#define VSV_NODE_MAX_SENSOR_TIMEOUT 1000u
+#define VSV_NODE_MAX_FADEC_TIMEOUT 60000u
+
+static const uint16_t k_sensor_ids[VSV_NODE_SENSOR_COUNT] = {
+    (uint16_t)VSV_CODEC_ID_POS, (uint16_t)VSV_CODEC_ID_FORCE, (uint16_t)VSV_CODEC_ID_SPEED};
+
+static uint16_t u16_sat_inc(uint16_t v) { return (v < 0xFFFFu) ? (uint16_t)(v + 1u) : v; }
+static uint32_t u32_sat_inc(uint32_t v) { return (v < 0xFFFFFFFFu) ? (v + 1u) : v; }
+
+int32_t vsv_node_config_defaults(vsv_node_config_t *cfg) {
+  if (cfg == NULL) {
+    return VSV_E_NULL;
+  }
+  cfg->sensor_timeout_ticks = (uint16_t)VSV_NODE_DEFAULT_SENSOR_TIMEOUT_TICKS;
+  cfg->fadec_timeout_ticks = (uint16_t)VSV_NODE_DEFAULT_FADEC_TIMEOUT_TICKS;
+  cfg->status_period_ticks = (uint8_t)VSV_NODE_DEFAULT_STATUS_PERIOD_TICKS;
+  cfg->max_delta_counter = (uint8_t)VSV_NODE_DEFAULT_MAX_DELTA_COUNTER;
+  return VSV_OK;
+}
+
+int32_t vsv_node_config_check(const vsv_node_config_t *cfg) {
+  if (cfg->sensor_timeout_ticks > VSV_NODE_MAX_SENSOR_TIMEOUT) {
+    return VSV_E_CONFIG_BASE - VSV_NODE_F_SENSOR_TIMEOUT;
+  }
+  if (cfg->fadec_timeout_ticks > VSV_NODE_MAX_FADEC_TIMEOUT) {
+    return VSV_E_CONFIG_BASE - VSV_NODE_F_FADEC_TIMEOUT;
+  }
+  if (cfg->status_period_ticks == 0u) {
+    return VSV_E_CONFIG_BASE - VSV_NODE_F_STATUS_PERIOD;
+  }
+  if (cfg->max_delta_counter < 1u || cfg->max_delta_counter > VSV_E2E_MAX_DELTA_LIMIT) {
+    return VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA;
+  }
+  /* NaN fails this test too; the controller's own check then also runs. */
+  if (!(cfg->ctrl.u_max_v <= VSV_CODEC_VOLT_MAX_V)) {
+    return VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME;
+  }
+  return VSV_OK;
+}
+
+static void reset_sensors(vsv_node_state_t *st) {
+  uint32_t i;
+  for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
+    (void)vsv_e2e_rx_reset(&st->rx_sensor[i]);
+    st->sample[i].fresh = 0u;
+  }
+  st->has_last_set = 0u;
+}
+
+int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
+  int32_t rc;
+  if (cfg == NULL || st == NULL) {
+    return VSV_E_NULL;
+  }
+  memset(st, 0, sizeof *st);
+  rc = vsv_node_config_check(cfg);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  /* Validates the controller config now (not first at activation). */
+  rc = vsv_controller_init(&cfg->ctrl, &st->ctrl, cfg->ctrl.ref.y_min_m);
+  if (rc != VSV_OK) {
+    memset(st, 0, sizeof *st);
+    return rc;
+  }
+  reset_sensors(st);
+  (void)vsv_e2e_rx_reset(&st->rx_dmd);
+  (void)vsv_e2e_tx_init(&st->tx_cmd);
+  (void)vsv_e2e_tx_init(&st->tx_status);
+  st->mode = (uint8_t)VSV_NODE_MODE_INIT;
+  st->prev_mode = (uint8_t)VSV_NODE_MODE_INIT;
+  st->mode_request = (uint8_t)VSV_CODEC_MODE_REQ_STANDBY;
+  st->cmd_tick = 0xFFFFu; /* the first command without a set says Tick 0 */
+  st->status_countdown = 0u; /* VSV_STATUS in the first tick */
+  st->last_rx_result = VSV_OK;
+  st->last_e2e = (int32_t)VSV_E2E_OK;
+  st->magic = VSV_NODE_MAGIC;
+  return VSV_OK;
+}
+
+static int32_t sensor_index(uint16_t id) {
+  int32_t i;
+  for (i = 0; i < (int32_t)VSV_NODE_SENSOR_COUNT; ++i) {
+    if (k_sensor_ids[i] == id) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+static int32_t e2e_check(const vsv_node_config_t *cfg, vsv_node_state_t *st, vsv_e2e_rx_t *rx,
+                         const vsv_can_frame_t *frame) {
+  vsv_e2e_rx_config_t rc_cfg;
+  int32_t r;
+  rc_cfg.data_id = VSV_CODEC_DATA_ID(frame->id);
+  rc_cfg.dlc = (uint8_t)VSV_CODEC_DLC;
+  rc_cfg.max_delta_counter = cfg->max_delta_counter;
+  r = vsv_e2e_check(&rc_cfg, rx, frame);
+  st->last_e2e = r;
+  if (r == (int32_t)VSV_E2E_OK_SOME_LOST) {
+    st->events |= VSV_NODE_ST_FRAMES_LOST;
+  }
+  if (!VSV_E2E_ACCEPTED(r)) {
+    st->events |= VSV_NODE_ST_E2E_REJECTED;
+    return VSV_E_FRAME;
+  }
+  return VSV_OK;
+}
+
+static int32_t on_sensor(const vsv_node_config_t *cfg, vsv_node_state_t *st, int32_t idx,
+                         const vsv_can_frame_t *frame) {
+  vsv_node_sample_t *s = &st->sample[idx];
+  int32_t rc;
+  float value = 0.0f;
+  uint16_t tick = 0u;
+  uint8_t fault = 0u;
+  /* Decode before the stateful E2E check would be wrong (the counter must advance only for
+   * a frame that passed the CRC), so check first, then decode. */
+  rc = e2e_check(cfg, st, &st->rx_sensor[idx], frame);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  if (idx == (int32_t)VSV_NODE_SENSOR_POS) {
+    vsv_codec_pos_t v;
+    rc = vsv_codec_decode_pos(frame, &v);
+    value = v.y_m;
+    tick = v.tick;
+    fault = v.sensor_fault;
+  } else if (idx == (int32_t)VSV_NODE_SENSOR_FORCE) {
+    vsv_codec_force_t v;
+    rc = vsv_codec_decode_force(frame, &v);
+    value = v.force_n;
+    tick = v.tick;
+    fault = v.sensor_fault;
+  } else {
+    vsv_codec_speed_t v;
+    rc = vsv_codec_decode_speed(frame, &v);
+    value = v.omega_rad_s;
+    tick = v.tick;
+    fault = v.sensor_fault;
+  }
+  if (rc != VSV_OK) {
+    st->events |= VSV_NODE_ST_DECODE_ERROR;
+    return rc;
+  }
+  if (fault != 0u) {
+    st->events |= VSV_NODE_ST_SENSOR_FAULT;
+  }
+  s->value = value;
+  s->tick = tick;
+  s->fault = fault;
+  s->fresh = 1u;
+  return VSV_OK;
+}
+
+static int32_t on_dmd(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                      const vsv_can_frame_t *frame) {
+  vsv_codec_dmd_t v;
+  int32_t rc = e2e_check(cfg, st, &st->rx_dmd, frame);
+  if (rc != VSV_OK) {
+    return rc;
+  }
+  rc = vsv_codec_decode_dmd(frame, &v);
+  if (rc != VSV_OK) {
+    st->events |= VSV_NODE_ST_DECODE_ERROR;
+    return rc;
+  }
+  st->demand_m = v.demand_m;
+  st->mode_request = v.mode_request;
+  st->has_demand = 1u;
+  st->dmd_fresh = 1u;
+  return VSV_OK;
+}
+
+int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                          const vsv_can_frame_t *frame) {
+  int32_t rc;
+  int32_t idx;
+  if (cfg == NULL || st == NULL || frame == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_NODE_MAGIC) {
+    return VSV_E_STATE;
+  }
+  idx = sensor_index(frame->id);
+  if (idx >= 0) {
+    rc = on_sensor(cfg, st, idx, frame);
+  } else if (frame->id == (uint16_t)VSV_CODEC_ID_DMD) {
+    rc = on_dmd(cfg, st, frame);
+  } else {
+    st->last_rx_result = VSV_NODE_IGNORED;
+    return VSV_NODE_IGNORED;
+  }
+  if (rc == VSV_OK) {
+    st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
+  } else {
+    st->counters.rx_rejected = u32_sat_inc(st->counters.rx_rejected);
+  }
+  st->last_rx_result = rc;
+  return rc;
+}
+
+/* 1 and the measurements when the three sensors hold a complete, valid, newer set. */
+int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick) {
+  const vsv_node_sample_t *s = st->sample;
+  uint16_t t = s[0].tick;
+  uint32_t i;
+  for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
+    if (s[i].fresh == 0u || s[i].fault != 0u || s[i].tick != t) {
+      return 0;
+    }
+  }
+  if (st->has_last_set != 0u) {
+    uint16_t age = (uint16_t)(t - st->last_set_tick);
+    if (age == 0u || age > 0x7FFFu) {
+      return 0; /* stale: not newer than the last consumed set */
+    }
+  }
+  for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
+    st->sample[i].fresh = 0u;
+  }
+  st->last_set_tick = t;
+  st->has_last_set = 1u;
+  meas->y_m = s[VSV_NODE_SENSOR_POS].value;
+  meas->force_n = s[VSV_NODE_SENSOR_FORCE].value;
+  meas->omega_rad_s = s[VSV_NODE_SENSOR_SPEED].value;
+  *tick = t;
+  return 1;
+}
+
+static void enter_failsafe(vsv_node_state_t *st, uint32_t cause) {
+  st->mode = (uint8_t)VSV_NODE_MODE_FAILSAFE;
+  st->failsafe_cause = cause;
+  st->missed_ticks = 0u;
+  reset_sensors(st);
+}
+
+/* INIT -> ACTIVE: controller from the measured position, then the demand. */
+static int32_t activate(const vsv_node_config_t *cfg, vsv_node_state_t *st, float y0_m) {
+  int32_t rc = vsv_controller_init(&cfg->ctrl, &st->ctrl, y0_m);
+  if (rc == VSV_OK) {
+    rc = vsv_controller_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m);
+  }
+  if (rc != VSV_OK) {
+    st->events |= VSV_NODE_ST_DEMAND_REJECTED;
+    return rc;
+  }
+  st->demand_applied_m = st->demand_m;
+  st->mode = (uint8_t)VSV_NODE_MODE_ACTIVE;
+  st->missed_ticks = 0u;
+  st->fadec_silent_ticks = 0u;
+  st->failsafe_cause = 0u;
+  return VSV_OK;
+}
+
+int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                      vsv_node_output_t *out) {
+  vsv_meas_t meas;
+  uint16_t set_tick = 0u;
+  int32_t have_set;
+  uint8_t fadec_fresh;
+  uint8_t drive = 0u;
+  float u_v = 0.0f;
+  uint32_t state_bits = 0u;
+  uint32_t status;
+  vsv_codec_cmd_t cmd;
+  int32_t rc;
+
+  if (out == NULL) {
+    return VSV_E_NULL;
+  }
+  memset(out, 0, sizeof *out);
+  if (cfg == NULL || st == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_NODE_MAGIC) {
+    return VSV_E_STATE;
+  }
+  st->counters.ticks = u32_sat_inc(st->counters.ticks);
+
+  /* Inputs of this tick. */
+  meas.y_m = 0.0f;
+  meas.force_n = 0.0f;
+  meas.omega_rad_s = 0.0f;
+  have_set = vsv_node_take_set(st, &meas, &set_tick);
+  fadec_fresh = st->dmd_fresh;
+  st->dmd_fresh = 0u;
+  st->fadec_silent_ticks = (fadec_fresh != 0u) ? 0u : u16_sat_inc(st->fadec_silent_ticks);
+  if (have_set == 0) {
+    st->events |= VSV_NODE_ST_SENSOR_MISSING;
+  }
+
+  /* Mode requests from the FADEC (the last accepted frame's). */
+  if (st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_STANDBY &&
+      st->mode != (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u) {
+    st->mode = (uint8_t)VSV_NODE_MODE_INIT;
+    st->failsafe_cause = 0u;
+    st->missed_ticks = 0u;
+  }
+  if (st->mode == (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u &&
+      st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_ACTIVE && have_set != 0 &&
+      (cfg->fadec_timeout_ticks == 0u || st->fadec_silent_ticks <= cfg->fadec_timeout_ticks)) {
+    (void)activate(cfg, st, meas.y_m);
+  } else if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && fadec_fresh != 0u &&
+             st->demand_m != st->demand_applied_m) {
+    /* A new demand (the FADEC repeats an unchanged one: no re-planning then). */
+    if (vsv_controller_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m) == VSV_OK) {
+      st->demand_applied_m = st->demand_m;
+    } else {
+      st->events |= VSV_NODE_ST_DEMAND_REJECTED;
+      st->demand_m = st->demand_applied_m;
+    }
+  }
+
+  /* FADEC watchdog. */
+  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u &&
+      fadec_fresh == 0u) {
+    state_bits |= VSV_NODE_ST_FADEC_SILENT;
+    if (st->fadec_silent_ticks > cfg->fadec_timeout_ticks) {
+      enter_failsafe(st, VSV_NODE_ST_FADEC_TIMEOUT);
+    }
+  }
+
+  /* Control. */
+  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE) {
+    int32_t missed = 1;
+    if (have_set != 0) {
+      rc = vsv_controller_step(&cfg->ctrl, &st->ctrl, &meas, &out->ctrl);
+      out->ran_law = 1u;
+      st->ctrl_status_acc |= out->ctrl.status & 0xFFFFu;
+      if (rc != VSV_OK) {
+        enter_failsafe(st, VSV_NODE_ST_CTRL_ERROR);
+      } else {
+        u_v = out->ctrl.u_v;
+        drive = 1u;
+        missed = ((out->ctrl.status & VSV_STATUS_FAULT_MASK) != 0u) ? 1 : 0;
+        if (missed == 0) {
+          st->missed_ticks = 0u;
+        }
+      }
+    }
+    if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && missed != 0) {
+      st->missed_ticks = u16_sat_inc(st->missed_ticks);
+      if (st->missed_ticks > cfg->sensor_timeout_ticks) {
+        enter_failsafe(st, VSV_NODE_ST_SENSOR_TIMEOUT);
+      } else if (have_set == 0) {
+        /* Hold the last command. */
+        u_v = st->u_last_v;
+        drive = st->drive_last;
+        state_bits |= VSV_NODE_ST_HOLDING;
+        st->counters.ticks_held = u32_sat_inc(st->counters.ticks_held);
+      }
+      /* else: a controller fault tick: its safe 0 V, counted as missed. */
+    }
+  }
+  if (st->mode != (uint8_t)VSV_NODE_MODE_ACTIVE) {
+    u_v = 0.0f;
+    drive = 0u;
+  }
+  if (st->mode == (uint8_t)VSV_NODE_MODE_FAILSAFE) {
+    state_bits |= VSV_NODE_ST_FAILSAFE | st->failsafe_cause;
+  }
+
+  /* VSV_CMD. */
+  st->cmd_tick = (have_set != 0) ? set_tick : (uint16_t)(st->cmd_tick + 1u);
+  cmd.tick = st->cmd_tick;
+  cmd.drive_enable = drive;
+  cmd.u_v = u_v;
+  rc = vsv_codec_encode_cmd(&cmd, &st->tx_cmd, &out->frames[0]);
+  if (rc == VSV_CODEC_E_NAN) { /* cannot happen (the controller output is finite) */
+    cmd.u_v = 0.0f;
+    cmd.drive_enable = 0u;
+    (void)vsv_codec_encode_cmd(&cmd, &st->tx_cmd, &out->frames[0]);
+  }
+  out->count = 1u;
+  st->u_last_v = cmd.u_v;
+  st->drive_last = cmd.drive_enable;
+
+  /* VSV_STATUS. */
+  status = (st->ctrl_status_acc & 0xFFFFu) | st->events | state_bits;
+  out->status = status;
+  if (st->status_countdown == 0u || st->mode != st->prev_mode) {
+    vsv_codec_status_t s;
+    s.tick = st->cmd_tick;
+    s.mode = st->mode;
+    s.status = status;
+    (void)vsv_codec_encode_status(&s, &st->tx_status, &out->frames[1]);
+    out->count = 2u;
+    st->status_countdown = (uint8_t)(cfg->status_period_ticks - 1u);
+    st->events = 0u;
+    st->ctrl_status_acc = 0u;
+  } else {
+    st->status_countdown = (uint8_t)(st->status_countdown - 1u);
+  }
+  st->prev_mode = st->mode;
+
+  out->mode = st->mode;
+  out->drive_enable = cmd.drive_enable;
+  out->tick = cmd.tick;
+  out->u_v = cmd.u_v;
+  return VSV_OK;
+}
+
+const char *vsv_node_config_field_name(int32_t code) {
+  switch (code) {
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_SENSOR_TIMEOUT: return "sensor_timeout_ticks";
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_FADEC_TIMEOUT: return "fadec_timeout_ticks";
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_STATUS_PERIOD: return "status_period_ticks";
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA: return "max_delta_counter";
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME: return "ctrl.u_max_v (above the VSV_CMD range)";
+    default: return vsv_controller_config_field_name(code);
+  }
+}
+
+const char *vsv_node_mode_name(uint8_t mode) {
+  switch (mode) {
+    case VSV_NODE_MODE_INIT: return "INIT";
+    case VSV_NODE_MODE_ACTIVE: return "ACTIVE";
+    case VSV_NODE_MODE_FAILSAFE: return "FAILSAFE";
+    default: return "?";
+  }
+}
