@@ -269,6 +269,74 @@ static void row_sin(void) {
           ldexp(1.0, -31));
 }
 
+/* ---------------------------------------------------------------- run-time gains, isqrt */
+static double gain_value(vsv_q_gain_t g) { return ldexp((double)g.k, -(int)g.shift); }
+
+static void row_gains(void) {
+  double w_mul = 0.0, w_div = 0.0, w_norm = 0.0;
+  long n = 0;
+  uint32_t i;
+  for (i = 0; i < 300000u; i++) {
+    int64_t m = (int64_t)(rng_next() >> (rng_next() >> 58)) * ((rng_next() & 1u) ? 1 : -1);
+    int32_t sh = (int32_t)(rng_next() >> 58); /* 0..63 */
+    vsv_q_gain_t g1 = vsv_q_gain_norm(m, sh);
+    vsv_q_gain_t g2 = vsv_q_gain_norm((int64_t)rng_i32_logmag(), (int32_t)(rng_next() >> 59));
+    uint32_t d = (uint32_t)(rng_next() >> (32 + (rng_next() >> 59))) + 1u;
+    double ref, got, e;
+    if (m == 0 || g2.k == 0 || g1.k == 0) continue;
+    /* norm: relative error in units of 2^-31 (only when the value is representable) */
+    ref = ldexp((double)m, -sh);
+    if (fabs(ref) < ldexp(1.0, 31) && fabs(ref) > ldexp(1.0, -31)) {
+      e = fabs(gain_value(g1) - ref) / fabs(ref) * ldexp(1.0, 31);
+      if (e > w_norm) w_norm = e;
+    }
+    if ((int)g1.shift + (int)g2.shift <= 62 && g1.shift > 0 && g2.shift > 0) {
+      ref = gain_value(g1) * gain_value(g2);
+      got = gain_value(vsv_q_gain_mul(g1, g2));
+      /* a product >= 2^31 saturates (documented); compare against the clipped value */
+      if (fabs(ref) >= 2147483647.0) ref = (ref > 0) ? 2147483647.0 : -2147483647.0;
+      e = fabs(got - ref) / fabs(ref) * ldexp(1.0, 31);
+      if (e > w_mul) w_mul = e;
+    }
+    if ((int)g1.shift + 32 <= 62) {
+      ref = gain_value(g1) / (double)d;
+      got = gain_value(vsv_q_gain_div_u32(g1, d));
+      e = fabs(got - ref) / fabs(ref) * ldexp(1.0, 31);
+      if (e > w_div) w_div = e;
+    }
+    n++;
+  }
+  add_row("gain_norm", "vsv_q_gain_norm", "int64 m 2^-s", "k 2^-s (31 bit)", "2^-31 rel", n,
+          w_norm, 1.0);
+  add_row("gain_mul", "vsv_q_gain_mul", "gain x gain", "gain", "2^-31 rel", n, w_mul, 1.0);
+  add_row("gain_div", "vsv_q_gain_div_u32", "gain / u32", "gain", "2^-31 rel", n, w_div, 1.0);
+}
+
+static void row_isqrt(void) {
+  double worst = 0.0;
+  long n = 0;
+  uint32_t i;
+  for (i = 0; i < 1500000u; i++) {
+    uint64_t x;
+    uint32_t r;
+    double e = 0.0;
+    if (i < 100000u) {
+      x = i; /* exhaustive small values */
+    } else if (i < 100064u) {
+      x = (i == 100000u) ? ~(uint64_t)0 : (((uint64_t)1 << (i - 100000u)) - 1u);
+    } else {
+      x = rng_next() >> (rng_next() >> 58);
+    }
+    r = vsv_q_isqrt64(x);
+    /* exact criterion r^2 <= x < (r+1)^2, in 128-bit-free form */
+    if ((uint64_t)r * r > x) e = 1.0;
+    if (r < 0xFFFFFFFFu && ((uint64_t)r + 1u) * ((uint64_t)r + 1u) <= x) e = 1.0;
+    if (e > worst) worst = e;
+    n++;
+  }
+  add_row("isqrt64", "vsv_q_isqrt64", "u64", "floor(sqrt) u32", "LSB", n, worst, 1.0);
+}
+
 /* ---------------------------------------------------------------- signals */
 /* Quantisation of every signal of the scaling table: a value drawn uniformly over the
  * signal's documented range, rounded to its Q-format the way the converter does
@@ -303,6 +371,8 @@ static void build_table(void) {
   row_div("div_int", 0u, "Qf / Qf", "Q0");
   row_shifts();
   row_sin();
+  row_gains();
+  row_isqrt();
   row_signals();
 }
 
