@@ -321,11 +321,12 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   }
 
   /* FADEC watchdog. */
-  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u &&
-      fadec_fresh == 0u) {
-    state_bits |= VSV_NODE_ST_FADEC_SILENT;
+  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u) {
     if (st->fadec_silent_ticks > cfg->fadec_timeout_ticks) {
       enter_failsafe(st, VSV_NODE_ST_FADEC_TIMEOUT);
+      (void)vsv_e2e_rx_reset(&st->rx_dmd); /* a restarted FADEC is accepted at once */
+    } else if (st->fadec_silent_ticks > (uint16_t)(cfg->fadec_timeout_ticks / 2u)) {
+      state_bits |= VSV_NODE_ST_FADEC_SILENT;
     }
   }
 

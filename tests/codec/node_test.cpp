@@ -380,12 +380,18 @@ TEST(Node, FadecSilenceFailsSafeAfterMTicksWhileTrackingTheLastDemand) {
     const vsv_node_output_t out = r.step();
     EXPECT_EQ(out.mode, VSV_NODE_MODE_ACTIVE) << i;
     EXPECT_EQ(out.ran_law, 1u) << "keeps controlling, not holding";
-    EXPECT_TRUE(out.status & VSV_NODE_ST_FADEC_SILENT);
+    EXPECT_EQ((out.status & VSV_NODE_ST_FADEC_SILENT) != 0, i > m / 2) << i;
+    EXPECT_FALSE(out.status & VSV_NODE_ST_HOLDING);
   }
   const vsv_node_output_t out = r.step();
   EXPECT_EQ(out.mode, VSV_NODE_MODE_FAILSAFE);
   EXPECT_TRUE(out.status & VSV_NODE_ST_FADEC_TIMEOUT);
   EXPECT_EQ(decode_cmd(out).drive_enable, 0u);
+  // A restarted FADEC (counter from 0 again) is accepted at once.
+  Peers fresh;
+  r.feed(fresh.dmd(VSV_CODEC_MODE_REQ_STANDBY, 0.12f));
+  EXPECT_EQ(r.st.last_e2e, VSV_E2E_INITIAL);
+  EXPECT_EQ(r.step().mode, VSV_NODE_MODE_INIT);
 }
 
 TEST(Node, FadecWatchdogOffWithZero) {

@@ -56,8 +56,9 @@
  *    (M+1)-th consecutive tick without an accepted FADEC_DMD enters FAILSAFE
  *    (FADEC_TIMEOUT). M = 0 disables the FADEC watchdog (bench use, e.g. demands typed with
  *    cansend); then the last demand is tracked for ever.
- *  - On entering FAILSAFE the sensor E2E receivers and the last set tick are reset, so a
- *    restarted sensor interface is accepted again (after the FADEC's STANDBY).
+ *  - On entering FAILSAFE the sensor E2E receivers and the last set tick are reset (and, on a
+ *    FADEC timeout, the FADEC_DMD receiver), so a restarted sender is accepted at once: its
+ *    first frame is E2E INITIAL whatever its counter.
  *
  * Status word (VSV_STATUS.StatusWord, and vsv_node_output_t.status): bits 0..15 the OR of
  * the controller's status bits (vsv_common.h) since the last VSV_STATUS frame; bits 16..31
@@ -98,8 +99,8 @@ extern "C" {
 #define VSV_NODE_ST_DECODE_ERROR (1u << 19)    /**< EVENT: a frame with raw values out of range */
 #define VSV_NODE_ST_SENSOR_FAULT (1u << 20)    /**< EVENT: a sensor frame had SensorFault = 1 */
 #define VSV_NODE_ST_DEMAND_REJECTED (1u << 21) /**< EVENT: set_demand / activation refused */
-#define VSV_NODE_ST_FADEC_SILENT (1u << 22)    /**< STATE: no FADEC_DMD accepted this tick and
-                                                    the FADEC watchdog is counting */
+#define VSV_NODE_ST_FADEC_SILENT (1u << 22)    /**< STATE: ACTIVE, FADEC silent for more than
+                                                    M/2 ticks (timeout pending) */
 #define VSV_NODE_ST_HOLDING (1u << 23)         /**< STATE: this tick's command is a held one */
 #define VSV_NODE_ST_FAILSAFE (1u << 24)        /**< STATE: mode FAILSAFE (the fault bit) */
 #define VSV_NODE_ST_SENSOR_TIMEOUT (1u << 25)  /**< STATE: FAILSAFE cause: sensor timeout */
