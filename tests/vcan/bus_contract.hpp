@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ struct BusKind {
   /// Receive timeout that is certainly long enough for a frame already sent to arrive.
   std::int64_t arrival_timeout_us = 0;
 };
+
+inline void PrintTo(const BusKind& k, std::ostream* os) { *os << k.name; }
 
 inline std::string PrintBusKind(const ::testing::TestParamInfo<BusKind>& info) { return info.param.name; }
 

@@ -5,6 +5,8 @@
 #include "bus_contract.hpp"
 #include "vsv/transport/socketcan_bus.hpp"
 
+#include <signal.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -114,6 +116,26 @@ TEST(SocketCanBus, DropsBehindATinyReceiveBufferAreCountedNotSilent) {
   std::printf("[   INFO   ] tiny SO_RCVBUF (%d bytes effective): %llu of %llu received, %llu counted as dropped\n",
               rx.effective_rcvbuf_bytes(), static_cast<unsigned long long>(got),
               static_cast<unsigned long long>(kFrames), static_cast<unsigned long long>(rx.stats().rx_dropped));
+}
+
+extern "C" void on_alarm(int /*sig*/) {}
+
+TEST(SocketCanBus, ASignalEndsAWaitWithInterrupted) {
+  SocketCanBus bus(on(vcan_iface()));
+  struct sigaction sa {};
+  struct sigaction old {};
+  sa.sa_handler = on_alarm;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // ppoll() is never restarted, SA_RESTART or not
+  ASSERT_EQ(sigaction(SIGALRM, &sa, &old), 0);
+  itimerval t{};
+  t.it_value.tv_usec = 20000;
+  ASSERT_EQ(setitimer(ITIMER_REAL, &t, nullptr), 0);
+  can_frame f{};
+  const Status s = bus.receive(f, 30'000'000);  // nobody sends: only the signal ends it
+  sigaction(SIGALRM, &old, nullptr);
+  EXPECT_EQ(s, Status::interrupted) << to_string(s) << ": " << bus.last_error();
+  EXPECT_EQ(bus.stats().frames_received, 0U);
 }
 
 // A private interface this test may take down (needs root, as in the UML guest).

@@ -15,6 +15,7 @@ const char* to_string(Status s) noexcept {
     case Status::invalid_argument: return "invalid_argument";
     case Status::closed: return "closed";
     case Status::io_error: return "io_error";
+    case Status::interrupted: return "interrupted";
   }
   return "unknown";
 }

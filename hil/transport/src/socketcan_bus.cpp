@@ -231,6 +231,11 @@ Status SocketCanBus::io_fail(const char* what, int err) {
   return Status::io_error;
 }
 
+Status SocketCanBus::interrupted() {
+  last_error_ = options_.interface + ": receive interrupted by a signal";
+  return Status::interrupted;
+}
+
 Status SocketCanBus::send(const can_frame& frame_in) {
   std::string why;
   if (validate_frame(frame_in, &why) != Status::ok) {
@@ -325,13 +330,17 @@ Status SocketCanBus::receive(can_frame& frame, std::int64_t timeout_us) {
       return Status::ok;
     }
     const int err = errno;
-    if (err != EAGAIN && err != EINTR) return io_fail("recvmsg()", err);
+    if (err == EINTR) return interrupted();
+    if (err != EAGAIN) return io_fail("recvmsg()", err);
     const std::int64_t left = deadline - monotonic_us();
     if (left <= 0) break;
     const timespec ts = to_timespec(left);
     pollfd p{fd_, POLLIN, 0};
     const int r = ::ppoll(&p, 1, &ts, nullptr);
-    if (r < 0 && errno != EINTR) return io_fail("ppoll()", errno);
+    if (r < 0) {
+      if (errno == EINTR) return interrupted();
+      return io_fail("ppoll()", errno);
+    }
     if (r == 0) break;
   }
   stats_.receive_timeouts++;

@@ -54,6 +54,8 @@ enum class Status : int {
   invalid_argument,  ///< e.g. too many filters
   closed,         ///< the endpoint or its medium is closed
   io_error,       ///< an operating-system error; last_error() has the errno text
+  interrupted,    ///< receive: a signal arrived while waiting (EINTR; SocketCanBus only).
+                  ///< No frame was taken; check the stop flag, then call receive() again.
 };
 
 /// "ok", "timeout", "queue_full", ... (static storage).
@@ -93,7 +95,9 @@ class Bus {
   virtual Status send(const can_frame& frame) = 0;
 
   /// Takes the next accepted frame. timeout_us: microseconds to wait; 0 = poll; negative is
-  /// treated as 0. On anything but Status::ok, `frame` is left unchanged.
+  /// treated as 0. On anything but Status::ok, `frame` is left unchanged. A signal during
+  /// the wait ends it with Status::interrupted, so a SIGINT/SIGTERM handler that sets a flag
+  /// stops a node promptly (frames are never lost by this: they stay queued).
   virtual Status receive(can_frame& frame, std::int64_t timeout_us) = 0;
 
   /// Replaces the receive filters (CAN_RAW_FILTER semantics, see above).

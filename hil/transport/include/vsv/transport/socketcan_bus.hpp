@@ -16,10 +16,12 @@
 //     with the errno text in last_error(). So send() blocks at most
 //     send_retries x send_retry_wait_us (default 200 x 50 us = 10 ms); send_retries = 0 makes
 //     it strictly non-blocking. ENETDOWN and other errors: Status::io_error.
-//   * receive(): ppoll() with a microsecond timeout on CLOCK_MONOTONIC, then recvmsg().
+//   * receive(): ppoll() with a microsecond timeout on CLOCK_MONOTONIC, then recvmsg(); a
+//     signal ends the wait with Status::interrupted. Kernel drops (SO_RXQ_OVFL) are learnt
+//     from the next frame that arrives, so rx_dropped may lag the drop itself.
 //   * CAN_RAW_LOOPBACK (default on: other sockets on this host see our frames — needed on
 //     vcan, where both nodes are local) and CAN_RAW_RECV_OWN_MSGS (default off).
-//   * The fd is owned (closed in the destructor); the object is movable-not, copyable-not.
+//   * The fd is owned (closed in the destructor); the object is neither copyable nor movable.
 //
 // On a kernel without CAN (this project's build machines: see docs/socketcan.md), the
 // constructor throws "socket(PF_CAN, SOCK_RAW, CAN_RAW) failed: Address family not supported
@@ -71,6 +73,7 @@ class SocketCanBus final : public Bus {
 
  private:
   Status io_fail(const char* what, int err);
+  Status interrupted();
   SocketCanOptions options_;
   int fd_ = -1;
   int rcvbuf_effective_ = 0;
