@@ -43,13 +43,16 @@ else()
   message(FATAL_ERROR "VSV_MCU_CORE='${VSV_MCU_CORE}': expected cortex-m4f or cortex-m0plus")
 endif()
 
+# The MCU presets build MinSizeRel (-Os): on these images it executes no more instructions per
+# tick than -O2 (measured, docs/mcu.md) and keeps the node image well inside 16 KiB; -g adds
+# debug info to the ELF only (not to flash).
 # Every object: own section per function/object (for --gc-sections), stack usage and call graph
 # files (.su, .ci) for tools/mcu/size_report.py, no FP contraction (SIL = MCU bit for bit).
 # -fno-math-errno: nothing on bare metal reads errno; without it sqrtf() goes through newlib's
 # errno wrapper, which drags in the 96-byte reent structure (.data) and, on the M4F, replaces the
 # vsqrt.f32 instruction by a call. Results are unchanged: IEEE sqrt is correctly rounded on both
 # the host and the MCU, so the bit-exact replay still holds.
-set(_vsv_common "${_vsv_cpu} -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su -ffp-contract=off -fno-math-errno -fno-common")
+set(_vsv_common "${_vsv_cpu} -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su -ffp-contract=off -fno-math-errno -fno-common -g")
 set(CMAKE_C_FLAGS_INIT   "${_vsv_common}")
 set(CMAKE_CXX_FLAGS_INIT "${_vsv_common} -fno-exceptions -fno-rtti")
 set(CMAKE_ASM_FLAGS_INIT "${_vsv_cpu}")

@@ -15,6 +15,11 @@ Stack  = worst depth of the main thread (Reset_Handler -> vsv_main -> ... ; the 
          lazy FP state, the main thread uses the FPU), +4 B alignment each.
 RAM    = Static + Stack: what the image needs of RAM; checked against the RAM budget.
 
+Budgets are enforced (--check) for the node image of each core running the law meant for it:
+the float law on the Cortex-M4F, the fixed-point law on the Cortex-M0+. A Cortex-M0+ image
+built with the float law (soft-float; what exists until a fixed-point node does) is reported
+with its verdict but not enforced. Bench images are reported for reference only.
+
 Per-function frames come from the compiler's -fstack-usage files (.su) where they exist, else
 (libgcc, newlib) from the push / vpush / sub sp instructions of the function's disassembly
 (marked "asm"). The call graph comes from the disassembly of the linked image (bl, and b/b.w to
@@ -36,6 +41,7 @@ from elf32 import Elf32, ElfError  # noqa: E402
 from mcu_build import BuildError, load_build, tool  # noqa: E402
 
 EXC_FRAME = {"cortex-m4f": 104 + 4, "cortex-m0plus": 32 + 4}
+INTENDED_LAW = {"cortex-m4f": "float", "cortex-m0plus": "fixed"}
 FLASH_SECTIONS = (".isr_vector", ".text", ".ARM.extab", ".ARM.exidx", ".init_array", ".data")
 RAM_SECTIONS = (".data", ".bss")
 HEAP_SYMBOLS = ("malloc", "_malloc_r", "free", "_free_r", "calloc", "realloc", "_sbrk", "_sbrk_r", "sbrk")
@@ -222,6 +228,12 @@ def report_image(elf_path: str, build_dir: Path, core: str) -> dict:
     flash = sum(sizes.get(s, 0) for s in FLASH_SECTIONS)
     static = sum(sizes.get(s, 0) for s in RAM_SECTIONS)
     problems = []
+    undefined = sorted(s.name for s in elf.symbols.values() if s.shndx == 0 and s.bind == 1)
+    if undefined:
+        problems.append(f"undefined symbols: {', '.join(undefined)}")
+    weak_undef = sorted(s.name for s in elf.symbols.values() if s.shndx == 0 and s.bind == 2)
+    if weak_undef:
+        problems.append(f"weak undefined symbols (resolve to address 0): {', '.join(weak_undef)}")
     heap = [s for s in HEAP_SYMBOLS if s in elf.symbols]
     if heap:
         problems.append(f"heap symbols present: {', '.join(heap)}")
@@ -277,12 +289,15 @@ def main(argv=None) -> int:
             for elf in info["images"]:
                 r = report_image(elf, Path(bd), info["core"])
                 r["app"] = info["app"]
+                r["law_kind"] = info.get("law_kind", "float")
+                intended = INTENDED_LAW[info["core"]]
                 r["budgeted"] = elf == info["fw_elf"]
+                r["enforced"] = r["budgeted"] and r["law_kind"] == intended
                 rows.append(r)
     except (BuildError, ElfError, ReportError, subprocess.CalledProcessError) as e:
         print(f"size_report: error: {e}", file=sys.stderr)
         return 2
-    hdr = (f"{'image':<22}{'core':<15}{'app':<9}{'flash B':>9}{'data B':>8}{'bss B':>7}"
+    hdr = (f"{'image':<22}{'core':<15}{'law':<7}{'app':<9}{'flash B':>9}{'data B':>8}{'bss B':>7}"
            f"{'main stk':>9}{'tick stk':>9}{'isr stk':>8}{'exc fr':>7}{'RAM B':>7}  budget")
     print(hdr)
     print("-" * len(hdr))
@@ -296,9 +311,11 @@ def main(argv=None) -> int:
                 over.append(f"RAM {r['ram_bytes']} > {a.ram_budget}")
             over += r["problems"]
             verdict = "OK" if not over else "FAIL: " + "; ".join(over)
-            if over:
+            if not r["enforced"] and over:
+                verdict = f"over ({'; '.join(over)}), not enforced: {r['law_kind']} law on {r['core']}"
+            if over and (r["enforced"] or r["problems"]):
                 failed.append(r["image"])
-        print(f"{r['image']:<22}{r['core']:<15}{r['app']:<9}{r['flash_bytes']:>9}{r['data_bytes']:>8}"
+        print(f"{r['image']:<22}{r['core']:<15}{r['law_kind']:<7}{r['app']:<9}{r['flash_bytes']:>9}{r['data_bytes']:>8}"
               f"{r['bss_bytes']:>7}{r['main_stack_bytes']:>9}{r['tick_stack_bytes']:>9}"
               f"{r['isr_stack_bytes']:>8}{r['exception_frame_bytes']:>7}{r['ram_bytes']:>7}  {verdict}")
     print(f"\nbudgets: flash <= {a.flash_budget} B, RAM = data + bss + (main stack + worst ISR stack"

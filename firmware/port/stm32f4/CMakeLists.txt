@@ -23,13 +23,26 @@ endif()
 if(TARGET vsv_node)
   set(app_src common/vsv_app_node.c)
   set(app_libs vsv_node)
+  set(app_defs VSV_APP_NODE=1)
   set(VSV_MCU_APP node CACHE INTERNAL "")
 else()
   message(STATUS "firmware/port/stm32f4: vsv_node not found, linking the STAND-IN app")
   set(app_src standin/vsv_app_standin.c)
   set(app_libs "")
+  set(app_defs "")
   set(VSV_MCU_APP standin CACHE INTERNAL "")
 endif()
+
+# vsv_mcu_config.h sets the fields the RC implementation appends to vsv_rc_config_t only when
+# the header has them (so the port builds against the law before and after that change).
+set(rc_h ${CMAKE_CURRENT_SOURCE_DIR}/../../include/vsv/vsv_rc.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rc_h})
+file(READ ${rc_h} rc_h_text)
+string(FIND "${rc_h_text}" "load_est_w_rad_s" rc_appended)
+if(rc_appended GREATER -1)
+  list(APPEND app_defs VSV_MCU_RC_APPENDED=1)
+endif()
+set(VSV_MCU_APP_DEFS ${app_defs} CACHE INTERNAL "")
 
 add_library(vsv_port_${part} OBJECT
     common/vsv_startup.c common/vsv_port_mcu.c common/vsv_can_timing.c ${part_src})
@@ -42,6 +55,7 @@ function(vsv_mcu_image name)
   add_executable(${name} ${A_SOURCES})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_link_libraries(${name} PRIVATE ${A_LIBS} vsv_port_${part})
+  target_compile_definitions(${name} PRIVATE ${app_defs})
   vsv_firmware_flags(${name})
   set(keep "")
   foreach(sym IN LISTS A_KEEP)
@@ -64,7 +78,7 @@ vsv_mcu_image(vsv_fw_${part} SOURCES common/vsv_main.c ${app_src} LIBS ${app_lib
 # Bench image: the real code plus bench entry points the emulator calls directly (needs the law).
 if(TARGET vsv_law)
   vsv_mcu_image(vsv_bench_${part}
-      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c bench/vsv_bench_config.c ${app_src}
+      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c
       LIBS ${app_libs} vsv_law
       KEEP vsv_bench_law_init vsv_bench_law_step vsv_bench_node_init vsv_bench_node_prepare
            vsv_bench_node_run)
@@ -78,4 +92,5 @@ endif()
 # What tools/mcu reads: which part, which app, where the objects are.
 file(WRITE ${CMAKE_BINARY_DIR}/vsv_mcu_build.json
 "{\"core\": \"${VSV_MCU_CORE}\", \"part\": \"${part}\", \"app\": \"${VSV_MCU_APP}\",
+ \"law_kind\": \"float\",
  \"fw_elf\": \"${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_${part}.elf\", \"bench_elf\": \"${bench_elf}\"}\n")

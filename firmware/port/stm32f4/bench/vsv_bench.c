@@ -3,14 +3,33 @@
  * @brief Bench entry points (vsv_bench.h). Built for host and MCU from this one source.
  *
  * Law path: the real controller (firmware/law, vsv_controller_*).
- * Node path: through vsv_app.h (real node, or the port's stand-in while vsv_node is missing).
+ * Node path: the real node (firmware/node) when the build has it, driven like the SIL drives it.
  */
 #include "vsv_bench.h"
 
 #include <stddef.h>
 #include <string.h>
 
-#include "vsv_app.h"
+#ifdef VSV_APP_NODE
+#include "vsv/vsv_node.h"
+#endif
+#include "vsv_mcu_config.h"
+
+int32_t vsv_bench_config(uint32_t law, vsv_controller_config_t *cfg) {
+  static const vsv_controller_config_t base = VSV_MCU_CTRL_CONFIG_INIT(VSV_LAW_RC);
+  if (cfg == NULL) {
+    return VSV_E_NULL;
+  }
+  *cfg = base;
+  switch (law) {
+    case VSV_LAW_RC: cfg->law = VSV_LAW_RC; break;
+    case VSV_LAW_RC_LITERAL: cfg->law = VSV_LAW_RC_LITERAL; break;
+    case VSV_LAW_SMC: cfg->law = VSV_LAW_SMC; break;
+    case VSV_LAW_HTI: cfg->law = VSV_LAW_HTI; break;
+    default: return VSV_E_RANGE;
+  }
+  return VSV_OK;
+}
 
 /* ---------------------------------------------------------------- law path ------------ */
 /* compile-time check (C99): vsv_bench_out_t.ctrl holds a vsv_controller_out_t */
@@ -61,45 +80,97 @@ int32_t vsv_bench_law_step(const vsv_bench_in_t *in, vsv_bench_out_t *out) {
 }
 
 /* ---------------------------------------------------------------- node path ----------- */
+#ifdef VSV_APP_NODE
+/* The real node, driven like the SIL drives it: the plant's sensor frames of tick k (and every
+ * 10th tick the FADEC's demand, mode request ACTIVE) are encoded here, outside the count;
+ * vsv_bench_node_run hands them to vsv_node_on_frame and runs vsv_node_tick. */
+static vsv_node_config_t g_ncfg;
+static vsv_node_state_t g_nst;
+static vsv_e2e_tx_t g_tx_pos, g_tx_force, g_tx_speed, g_tx_dmd;
 static vsv_can_frame_t g_rx[4];
 static uint32_t g_n_rx;
 
 int32_t vsv_bench_node_init(uint32_t law) {
   g_n_rx = 0u;
   if (law >= VSV_BENCH_LAW_COUNT) {
-    return -3;
+    return VSV_E_RANGE;
   }
-  return vsv_app_init();
+  memset(&g_ncfg, 0, sizeof g_ncfg);
+  int32_t rc = vsv_node_config_defaults(&g_ncfg);
+  if (rc == VSV_OK) {
+    rc = vsv_bench_config(law, &g_ncfg.ctrl);
+  }
+  if (rc == VSV_OK) {
+    rc = vsv_node_init(&g_ncfg, &g_nst);
+  }
+  (void)vsv_e2e_tx_init(&g_tx_pos);
+  (void)vsv_e2e_tx_init(&g_tx_force);
+  (void)vsv_e2e_tx_init(&g_tx_speed);
+  (void)vsv_e2e_tx_init(&g_tx_dmd);
+  return rc;
 }
 
 int32_t vsv_bench_node_prepare(const vsv_bench_in_t *in) {
-  /* stand-in layout (standin/vsv_app_standin.c): id 0x100, y in micrometres, int32 LE */
-  const float y_um = in->y_m * 1.0e6f;
-  const int32_t raw = (int32_t)y_um;
-  const uint32_t u = (uint32_t)raw;
+  if (in == NULL) {
+    return VSV_E_NULL;
+  }
+  const uint16_t tick = (uint16_t)(in->tick & 0xFFFFu);
+  g_n_rx = 0u;
   memset(g_rx, 0, sizeof g_rx);
-  g_rx[0].id = 0x100u;
-  g_rx[0].dlc = 4u;
-  g_rx[0].data[0] = (uint8_t)(u & 0xFFu);
-  g_rx[0].data[1] = (uint8_t)((u >> 8) & 0xFFu);
-  g_rx[0].data[2] = (uint8_t)((u >> 16) & 0xFFu);
-  g_rx[0].data[3] = (uint8_t)((u >> 24) & 0xFFu);
-  g_n_rx = 1u;
-  return 0;
+  if (in->tick % 10u == 0u) {
+    const vsv_codec_dmd_t d = {VSV_CODEC_MODE_REQ_ACTIVE, in->demand_m};
+    if (vsv_codec_encode_dmd(&d, &g_tx_dmd, &g_rx[g_n_rx]) != VSV_CODEC_E_NAN) {
+      ++g_n_rx; /* saturated values are still sent, as a real FADEC would */
+    }
+  }
+  const vsv_codec_pos_t p = {tick, 0u, in->y_m};
+  if (vsv_codec_encode_pos(&p, &g_tx_pos, &g_rx[g_n_rx]) != VSV_CODEC_E_NAN) {
+    ++g_n_rx;
+  }
+  const vsv_codec_force_t f = {tick, 0u, in->force_n};
+  if (vsv_codec_encode_force(&f, &g_tx_force, &g_rx[g_n_rx]) != VSV_CODEC_E_NAN) {
+    ++g_n_rx;
+  }
+  const vsv_codec_speed_t w = {tick, 0u, in->omega_rad_s};
+  if (vsv_codec_encode_speed(&w, &g_tx_speed, &g_rx[g_n_rx]) != VSV_CODEC_E_NAN) {
+    ++g_n_rx;
+  }
+  return VSV_OK;
 }
 
 int32_t vsv_bench_node_run(vsv_bench_out_t *out) {
   memset(out, 0, sizeof *out);
   for (uint32_t i = 0u; i < g_n_rx && i < 4u; ++i) {
-    vsv_app_on_frame(&g_rx[i]);
+    (void)vsv_node_on_frame(&g_ncfg, &g_nst, &g_rx[i]);
   }
-  vsv_can_frame_t tx[VSV_APP_MAX_TX];
-  const uint32_t n = vsv_app_tick(tx);
-  out->n_tx = n;
-  for (uint32_t i = 0u; i < n && i < VSV_BENCH_MAX_TX; ++i) {
-    out->tx_id[i] = tx[i].id;
-    out->tx_dlc[i] = tx[i].dlc;
-    memcpy(out->tx_data[i], tx[i].data, 8u);
+  vsv_node_output_t o;
+  memset(&o, 0, sizeof o);
+  out->rc = vsv_node_tick(&g_ncfg, &g_nst, &o);
+  out->status = o.status;
+  out->u_v = o.u_v;
+  memcpy(out->ctrl, &o.ctrl, sizeof o.ctrl);
+  out->n_tx = o.count;
+  for (uint32_t i = 0u; i < o.count && i < VSV_BENCH_MAX_TX; ++i) {
+    out->tx_id[i] = o.frames[i].id;
+    out->tx_dlc[i] = o.frames[i].dlc;
+    /* bytes at index >= dlc are don't-care (vsv_can_frame.h): compare the payload only */
+    memcpy(out->tx_data[i], o.frames[i].data, o.frames[i].dlc <= 8u ? o.frames[i].dlc : 8u);
   }
-  return 0;
+  return out->rc;
 }
+
+#else /* no vsv_node in this build: the node path is unavailable */
+int32_t vsv_bench_node_init(uint32_t law) {
+  (void)law;
+  return VSV_E_STATE;
+}
+int32_t vsv_bench_node_prepare(const vsv_bench_in_t *in) {
+  (void)in;
+  return VSV_E_STATE;
+}
+int32_t vsv_bench_node_run(vsv_bench_out_t *out) {
+  memset(out, 0, sizeof *out);
+  out->rc = VSV_E_STATE;
+  return out->rc;
+}
+#endif

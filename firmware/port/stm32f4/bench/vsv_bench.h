@@ -20,7 +20,7 @@ extern "C" {
 /** Laws: the vsv_law_kind_t values (VSV_LAW_RC, VSV_LAW_RC_LITERAL, VSV_LAW_SMC, VSV_LAW_HTI). */
 #define VSV_BENCH_LAW_COUNT 4u
 
-/** The bench's controller configuration for `law` (bench/vsv_bench_config.c). */
+/** The bench's controller configuration for `law` (common/vsv_mcu_config.h values). */
 int32_t vsv_bench_config(uint32_t law, vsv_controller_config_t *cfg);
 
 /** One tick's inputs (a row of the recorded closed-loop CSV). */

@@ -12,13 +12,17 @@
 
 #include "vsv/vsv_can_frame.h"
 
-/** Most frames the node sends in one tick. */
-#define VSV_APP_MAX_TX 4u
-
 /** Configures controller and node from the image's const configuration. VSV_OK or < 0. */
 int32_t vsv_app_init(void);
+
+#ifdef VSV_APP_NODE
+#include "vsv/vsv_node.h"
+/** Real node only: (re)initialises the node with another config (bench: other laws). */
+int32_t vsv_app_init_node(const vsv_node_config_t *cfg);
+#endif
 /** Hands one received frame to the node. */
 void vsv_app_on_frame(const vsv_can_frame_t *frame);
-/** Runs one control tick; fills tx[0..n-1] with the frames to send, returns n (0..VSV_APP_MAX_TX). */
-uint32_t vsv_app_tick(vsv_can_frame_t tx[VSV_APP_MAX_TX]);
+/** Runs one control tick and queues the frames it produces with vsv_port_send (a full TX
+ *  queue is counted by the port). Returns the number of frames produced. */
+uint32_t vsv_app_tick(void);
 #endif

@@ -3,7 +3,7 @@
  * @brief Main loop of the bare-metal image: frames in -> node; tick -> node tick -> frames out.
  *
  * The only unbounded loop of the firmware is the outer for(;;) here; each pass is bounded
- * (at most VSV_RX_RING_SIZE frames drained, at most VSV_APP_MAX_TX frames sent).
+ * (at most VSV_RX_RING_SIZE frames drained, one node tick).
  */
 #include <stdint.h>
 
@@ -30,11 +30,7 @@ void vsv_main(void) {
       vsv_app_on_frame(&f);
     }
     if (vsv_port_tick_take() > 0u) {
-      vsv_can_frame_t tx[VSV_APP_MAX_TX];
-      const uint32_t n = vsv_app_tick(tx);
-      for (uint32_t i = 0u; i < n && i < VSV_APP_MAX_TX; ++i) {
-        (void)vsv_port_send(&tx[i]); /* a full TX queue is counted by the port */
-      }
+      (void)vsv_app_tick(); /* sends its frames through vsv_port_send */
     }
     vsv_port_wait();
   }

@@ -10,8 +10,11 @@
 
 #include "vsv/vsv_can_frame.h"
 
-/** Capacity (power of two). 8 frames: more than the sensor frames of one tick. */
-#define VSV_RX_RING_SIZE 8u
+/** Capacity (power of two). 4 frames = one tick's sensor set (3) + the FADEC demand. Every
+ *  RX interrupt wakes the main loop (WFI), which drains the ring; a frame takes >= 100 us on
+ *  a 1 Mbit/s bus, a node tick ~20 us at 168 MHz, so the ring holds 1..2 frames in practice.
+ *  A full ring drops the frame and counts it (vsv_port_stats_t.rx_overruns). */
+#define VSV_RX_RING_SIZE 4u
 
 typedef struct {
   vsv_can_frame_t slot[VSV_RX_RING_SIZE];

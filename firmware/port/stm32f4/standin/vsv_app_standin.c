@@ -8,6 +8,7 @@
  */
 #include <stdint.h>
 
+#include "vsv/vsv_port.h"
 #include "vsv_app.h"
 
 typedef struct {
@@ -36,15 +37,18 @@ void vsv_app_on_frame(const vsv_can_frame_t *frame) {
   }
 }
 
-uint32_t vsv_app_tick(vsv_can_frame_t tx[VSV_APP_MAX_TX]) {
+uint32_t vsv_app_tick(void) {
+  vsv_can_frame_t tx[1];
   const float e_m = g_st.demand_m - g_st.y_m;
   g_st.integ_v += 50.0f * e_m;
   float u_v = 2000.0f * e_m + g_st.integ_v;
   u_v = u_v > 24.0f ? 24.0f : (u_v < -24.0f ? -24.0f : u_v);
-  const int16_t mv = g_st.have_meas ? (int16_t)(u_v * 1000.0f) : (int16_t)0;
+  /* u_v is clamped to +-24 V above, so +-24000 mV fits int16 (NaN: y was NaN -> 0) */
+  const int16_t mv = (g_st.have_meas && u_v == u_v) ? (int16_t)(u_v * 1000.0f) : (int16_t)0;
   tx[0].id = 0x200u;
   tx[0].dlc = 2u;
   tx[0].data[0] = (uint8_t)((uint16_t)mv & 0xFFu);
   tx[0].data[1] = (uint8_t)((uint16_t)mv >> 8);
+  (void)vsv_port_send(&tx[0]);
   return 1u;
 }

@@ -1,0 +1,71 @@
+# Cross (MCU) checks, label `cross` (issue 4, "MCU build"):
+#   cross_build_<core>     fixture: cmake --preset <core> && cmake --build --preset <core>
+#   cross_budgets          tools/mcu/size_report.py --check: flash <= 16 KiB, RAM <= 1 KiB per
+#                          node image, no heap, vectors at 0x08000000, no undefined symbols
+#   cross_replay_<core>    tools/mcu/replay_check.py: bench step on the emulated core ==
+#                          host build of the same sources, bit for bit (law and node paths,
+#                          every law, with NaN/inf/range edge rows)
+# Skipped (exit 77, message) only when arm-none-eabi-gcc is not installed.
+find_program(VSV_ARM_GCC_FOR_TESTS arm-none-eabi-gcc)
+set(cores cortex-m4f cortex-m0plus)
+set(src ${VSV_SOURCE_DIR})
+set(py ${VSV_VENV_PYTHON})
+
+if(NOT VSV_ARM_GCC_FOR_TESTS)
+  foreach(t cross_budgets cross_replay_cortex-m4f cross_replay_cortex-m0plus)
+    add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} -E echo
+             "SKIPPED: arm-none-eabi-gcc not found; install gcc-arm-none-eabi and libnewlib-arm-none-eabi (tools/bootstrap.sh)")
+    set_tests_properties(${t} PROPERTIES LABELS cross SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endforeach()
+  return()
+endif()
+
+# Host build of the bench: same sources as the MCU bench image, same firmware flags
+# (-ffp-contract=off), linked against the host vsv_law (and vsv_node once it exists).
+set(port ${src}/firmware/port/stm32f4)
+if(TARGET vsv_node)
+  set(app_libs vsv_node)
+  set(app_defs VSV_APP_NODE=1)
+else()
+  set(app_libs "")
+  set(app_defs "")
+endif()
+set(have_host_bench OFF)
+if(TARGET vsv_law)
+  add_executable(vsv_bench_host vsv_bench_host.c ${port}/bench/vsv_bench.c)
+  set(rc_h ${src}/firmware/include/vsv/vsv_rc.h)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rc_h})
+  file(READ ${rc_h} rc_h_text)
+  string(FIND "${rc_h_text}" "load_est_w_rad_s" rc_appended)
+  if(rc_appended GREATER -1)
+    list(APPEND app_defs VSV_MCU_RC_APPENDED=1)
+  endif()
+  target_compile_definitions(vsv_bench_host PRIVATE ${app_defs})
+  target_include_directories(vsv_bench_host PRIVATE ${port}/bench ${port}/common)
+  target_link_libraries(vsv_bench_host PRIVATE vsv_law ${app_libs} vsv_fw_headers)
+  vsv_firmware_flags(vsv_bench_host)
+  set(have_host_bench ON)
+endif()
+
+foreach(core IN LISTS cores)
+  add_test(NAME cross_build_${core}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${src} -DPRESET=${core} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_preset.cmake)
+  set_tests_properties(cross_build_${core} PROPERTIES LABELS cross FIXTURES_SETUP cross_${core}
+                       RESOURCE_LOCK cross_build TIMEOUT 900)
+endforeach()
+
+add_test(NAME cross_budgets
+         COMMAND ${py} ${src}/tools/mcu/size_report.py --check
+                 ${src}/build/cortex-m4f ${src}/build/cortex-m0plus)
+set_tests_properties(cross_budgets PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED "cross_cortex-m4f;cross_cortex-m0plus")
+
+foreach(core IN LISTS cores)
+  if(have_host_bench)
+    add_test(NAME cross_replay_${core}
+             COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/${core}
+                     --host $<TARGET_FILE:vsv_bench_host> -n 300 --edge)
+    set_tests_properties(cross_replay_${core} PROPERTIES LABELS cross FIXTURES_REQUIRED cross_${core}
+                         TIMEOUT 900)
+  endif()
+endforeach()

@@ -1,0 +1,64 @@
+"""Drive the bench entry points (firmware/port/stm32f4/bench/vsv_bench.h) on the emulator."""
+from __future__ import annotations
+
+import struct
+
+from emu import SCRATCH_BASE, EmuError, McuEmulator
+from inputs import Inputs
+
+LAWS = {"rc": 0, "rc-literal": 1, "smc": 2, "hti": 3}
+LAW_FUNCS = {"rc": "vsv_rc_step", "rc-literal": "vsv_rc_literal_step", "smc": "vsv_smc_step",
+             "hti": "vsv_hti_step"}
+OUT_SIZE = 4 * 3 + 4 * 12 + 4 + 4 * 2 + 4 * 2 + 2 * 8   # sizeof(vsv_bench_out_t)
+IN_ADDR, OUT_ADDR = SCRATCH_BASE, SCRATCH_BASE + 0x100
+NODE_FUNCS = ("vsv_node_on_frame", "vsv_node_tick")
+STANDIN_NODE_FUNCS = ("vsv_app_on_frame", "vsv_app_tick")
+
+
+def node_funcs(emu: McuEmulator) -> tuple[str, ...]:
+    return NODE_FUNCS if "vsv_node_tick" in emu.elf.symbols else STANDIN_NODE_FUNCS
+
+
+def run_law(emu: McuEmulator, law: str, inp: Inputs, watch_extra: tuple[str, ...] = ()):
+    """-> (outputs: list[bytes], counts: dict[name -> list per tick])."""
+    emu.write(IN_ADDR, inp.packed(0))
+    rc = emu.call("vsv_bench_law_init", (LAWS[law], IN_ADDR)).r0
+    if rc != 0:
+        raise EmuError(f"vsv_bench_law_init({law}) returned {rc}: the bench config is invalid")
+    watch = ("vsv_controller_step", LAW_FUNCS[law], "vsv_ref_step", "vsv_vel_est_step") + watch_extra
+    outs, counts = [], {w: [] for w in watch}
+    counts["bench_total"] = []
+    for k in range(len(inp)):
+        emu.write(IN_ADDR, inp.packed(k))
+        r = emu.call("vsv_bench_law_step", (IN_ADDR, OUT_ADDR), watch=watch)
+        outs.append(emu.read(OUT_ADDR, OUT_SIZE))
+        counts["bench_total"].append(r.total)
+        for w in watch:
+            calls = r.inclusive.get(w, [])
+            counts[w].append(sum(calls))
+    return outs, counts
+
+
+def run_node(emu: McuEmulator, law: str, inp: Inputs):
+    rc = emu.call("vsv_bench_node_init", (LAWS[law],)).r0
+    if rc != 0:
+        raise EmuError(f"vsv_bench_node_init({law}) returned {rc}")
+    watch = node_funcs(emu)
+    outs, counts = [], {"node_tick": [], "bench_total": [], "stack_bytes": []}
+    for k in range(len(inp)):
+        emu.write(IN_ADDR, inp.packed(k))
+        rc = emu.call("vsv_bench_node_prepare", (IN_ADDR,)).r0
+        if rc != 0:
+            raise EmuError(f"vsv_bench_node_prepare returned {rc} at row {k}")
+        with emu.stack_high_water() as probe:
+            r = emu.call("vsv_bench_node_run", (OUT_ADDR,), watch=watch)
+        counts["stack_bytes"].append(probe.used_bytes)
+        outs.append(emu.read(OUT_ADDR, OUT_SIZE))
+        counts["node_tick"].append(sum(sum(r.inclusive.get(w, [])) for w in watch))
+        counts["bench_total"].append(r.total)
+    return outs, counts
+
+
+def decode_out(b: bytes) -> dict:
+    rc, status, u = struct.unpack_from("<iIf", b, 0)
+    return {"rc": rc, "status": status, "u_v": u}

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Instructions per tick of the cross-compiled law and node tick, on an emulated core.
+
+    .venv/bin/python tools/mcu/count_instructions.py build/cortex-m4f [build/cortex-m0plus]
+        [--inputs trace.csv] [-n 2000] [--laws rc,rc-literal,smc,hti] [--json out.json]
+
+Loads the bench image (vsv_bench_<part>.elf) in unicorn (tools/mcu/emu.py), replays the
+inputs row by row and counts executed instructions inclusively per function:
+  controller step  = vsv_controller_step (measurement checks, estimator, reference, law,
+                     saturation): "the law's tick" the budget applies to;
+  law only         = vsv_rc_step / vsv_smc_step / ... inside it;
+  node tick        = vsv_node_on_frame (each sensor frame: decode + E2E check) +
+                     vsv_node_tick (law + encode the command); frames the plant would send are
+                     prepared outside the count. Tick 0 activates the node (controller init)
+                     and is printed apart from the min/median/max of the ticks after it.
+This is a benchmark (prints figures, never fails on a target); instructions are not cycles.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_runner import LAW_FUNCS, LAWS, run_law, run_node  # noqa: E402
+from emu import EmuError, McuEmulator  # noqa: E402
+from elf32 import ElfError  # noqa: E402
+from inputs import InputError, load  # noqa: E402
+from mcu_build import BuildError, load_build  # noqa: E402
+
+TARGETS = {("cortex-m4f", "controller step", "rc"): 250, ("cortex-m4f", "node tick", "rc"): 600,
+           ("cortex-m0plus", "controller step", "rc"): 1000}
+
+
+def stats(xs: list[int]) -> tuple[int, int, int]:
+    a = np.array(xs)
+    return int(a.min()), int(np.median(a)), int(a.max())
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("build_dirs", nargs="+")
+    ap.add_argument("--inputs", help="recorded closed-loop CSV (default: synthesised)")
+    ap.add_argument("-n", type=int, default=2000, help="rows to synthesise (default 2000)")
+    ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
+    ap.add_argument("--json")
+    a = ap.parse_args(argv)
+    laws = [x for x in a.laws.split(",") if x]
+    bad = [x for x in laws if x not in LAWS]
+    if bad:
+        print(f"count_instructions: unknown law(s) {', '.join(bad)} (known: {', '.join(LAWS)})", file=sys.stderr)
+        return 2
+    try:
+        inp = load(a.inputs, a.n)
+        results = []
+        for bd in a.build_dirs:
+            info = load_build(bd)
+            if not info["bench_elf"]:
+                raise BuildError(f"{bd}: no bench image (vsv_law missing from the build)")
+            core = info["core"]
+            for law in laws:
+                emu = McuEmulator(info["bench_elf"], core)
+                _, c = run_law(emu, law, inp)
+                results.append({"core": core, "what": "controller step", "law": law,
+                                "function": "vsv_controller_step", "stats": stats(c["vsv_controller_step"])})
+                results.append({"core": core, "what": "law only", "law": law,
+                                "function": LAW_FUNCS[law], "stats": stats(c[LAW_FUNCS[law]])})
+                results.append({"core": core, "what": "  reference", "law": law,
+                                "function": "vsv_ref_step", "stats": stats(c["vsv_ref_step"])})
+                results.append({"core": core, "what": "  estimator", "law": law,
+                                "function": "vsv_vel_est_step", "stats": stats(c["vsv_vel_est_step"])})
+                emu = McuEmulator(info["bench_elf"], core)
+                _, c = run_node(emu, law, inp)
+                results.append({"core": core, "what": "node tick", "law": law, "app": info["app"],
+                                "function": "on_frame+tick", "stats": stats(c["node_tick"][1:] or c["node_tick"]),
+                                "activation_tick": c["node_tick"][0],
+                                "measured_stack_bytes": max(c["stack_bytes"])})
+    except (BuildError, ElfError, EmuError, InputError) as e:
+        print(f"count_instructions: error: {e}", file=sys.stderr)
+        return 2
+    print(f"inputs: {inp.source}, {len(inp)} ticks")
+    hdr = f"{'core':<15}{'what':<17}{'law':<12}{'function':<22}{'min':>7}{'median':>8}{'max':>7}  target"
+    print(hdr)
+    print("-" * len(hdr))
+    for r in results:
+        t = TARGETS.get((r["core"], r["what"], r["law"]))
+        if r["what"] == "node tick" and r.get("app") == "standin":
+            tgt = "(stand-in node)"
+        elif r["core"] == "cortex-m0plus" and t:
+            tgt = f"(<= {t} is the fixed law's target; this is the float law, soft-float)"
+        elif t and (r["law"] == "rc" or r["what"] == "node tick"):
+            tgt = f"<= {t}: {'met' if r['stats'][2] <= t else 'NOT met'} (max)"
+        else:
+            tgt = ""
+        mn, md, mx = r["stats"]
+        extra = ""
+        if r["what"] == "node tick":
+            extra = (f"  [tick 0 (activation, controller init): {r['activation_tick']};"
+                     f" measured stack of vsv_bench_node_run: {r['measured_stack_bytes']} B]")
+        print(f"{r['core']:<15}{r['what']:<17}{r['law']:<12}{r['function']:<22}{mn:>7}{md:>8}{mx:>7}  {tgt}{extra}")
+    if a.json:
+        Path(a.json).write_text(json.dumps({"inputs": inp.source, "ticks": len(inp), "results": results}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

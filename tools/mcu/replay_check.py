@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""SIL = MCU, bit for bit: the cross-compiled bench step on the emulated core vs the host build.
+
+    .venv/bin/python tools/mcu/replay_check.py build/cortex-m4f --host build/default/tests/cross/vsv_bench_host
+        [--inputs trace.csv | -n 300] [--edge] [--laws rc,rc-literal,smc,hti] [--paths law,node]
+
+For each law and path, the same inputs (float32 bits, tools/mcu/inputs.py) go through
+  host: vsv_bench_host (bench sources built for the host, -ffp-contract=off), and
+  MCU:  vsv_bench_<part>.elf on unicorn (tools/mcu/emu.py),
+and every byte of every tick's vsv_bench_out_t (return code, status, voltage, the whole
+vsv_controller_out_t, the frames the node sends) must be equal. --edge appends NaN/inf/
+out-of-range/denormal rows so the fault paths are compared too. Exit 0 when identical, 1 on the
+first difference (printed), 2 on a usage/build error. A comparison whose outputs never change
+proves nothing and is an error too.
+"""
+from __future__ import annotations
+
+import argparse
+import struct
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_runner import LAWS, OUT_SIZE, run_law, run_node  # noqa: E402
+from emu import EmuError, McuEmulator  # noqa: E402
+from elf32 import ElfError  # noqa: E402
+from inputs import InputError, load, with_edge_cases  # noqa: E402
+from mcu_build import BuildError, load_build  # noqa: E402
+
+FIELDS = ["rc", "status", "u_v"] + [f"ctrl[{i}]" for i in range(12)] + ["n_tx"] + \
+         [f"tx_id[{i}]" for i in range(2)] + [f"tx_dlc[{i}]" for i in range(2)]
+
+
+def describe(b: bytes) -> str:
+    words = struct.unpack_from("<18I", b, 0)
+    rc = struct.unpack_from("<i", b, 0)[0]
+    u = struct.unpack_from("<f", b, 8)[0]
+    return f"rc={rc} status=0x{words[1]:08x} u_v={u!r} (0x{words[2]:08x}) tx={b[72:].hex()}"
+
+
+def first_diff_field(a: bytes, b: bytes) -> str:
+    for i in range(0, min(len(a), 72), 4):
+        if a[i:i + 4] != b[i:i + 4]:
+            return FIELDS[i // 4]
+    return "tx_data"
+
+
+def run_host(host: str, path: str, law: str, inp_file: Path, out_file: Path) -> list[bytes]:
+    p = subprocess.run([host, path, str(LAWS[law]), str(inp_file), str(out_file)],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        raise BuildError(f"{host} {path} {law}: exit {p.returncode}: {p.stderr.strip()}")
+    rows = [bytes.fromhex(line) for line in out_file.read_text().splitlines()]
+    for r in rows:
+        if len(r) != OUT_SIZE:
+            raise BuildError(f"host output row of {len(r)} bytes, expected {OUT_SIZE}: "
+                             f"vsv_bench_out_t differs between host and the tool")
+    return rows
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("build_dir")
+    ap.add_argument("--host", required=True, help="vsv_bench_host executable (host build)")
+    ap.add_argument("--inputs")
+    ap.add_argument("-n", type=int, default=300)
+    ap.add_argument("--edge", action="store_true")
+    ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
+    ap.add_argument("--paths", default="law,node")
+    a = ap.parse_args(argv)
+    try:
+        info = load_build(a.build_dir)
+        if not info["bench_elf"]:
+            raise BuildError(f"{a.build_dir}: no bench image (vsv_law missing from the build)")
+        if not Path(a.host).is_file():
+            raise BuildError(f"{a.host}: host bench executable not found")
+        inp = load(a.inputs, a.n)
+        if a.edge:
+            inp = with_edge_cases(inp)
+        laws = [x for x in a.laws.split(",") if x]
+        paths = [x for x in a.paths.split(",") if x]
+        for x in laws:
+            if x not in LAWS:
+                raise BuildError(f"unknown law '{x}' (known: {', '.join(LAWS)})")
+        for x in paths:
+            if x not in ("law", "node"):
+                raise BuildError(f"unknown path '{x}' (law, node)")
+        total = 0
+        with tempfile.TemporaryDirectory() as td:
+            inp_file = Path(td) / "inputs.hex"
+            inp_file.write_text("".join(inp.hex_words(k) + "\n" for k in range(len(inp))))
+            for path in paths:
+                for law in laws:
+                    host_rows = run_host(a.host, path, law, inp_file, Path(td) / f"{path}-{law}.hex")
+                    emu = McuEmulator(info["bench_elf"], info["core"])
+                    mcu_rows, _ = (run_law(emu, law, inp) if path == "law" else run_node(emu, law, inp))
+                    if len(host_rows) != len(mcu_rows):
+                        print(f"{info['core']} {path} {law}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
+                        return 1
+                    for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
+                        if h != m:
+                            print(f"MISMATCH {info['core']} {path} {law} at row {k} (tick {int(inp.tick[k])}), "
+                                  f"first differing field {first_diff_field(h, m)}:\n"
+                                  f"  inputs: {inp.rows[k].tolist()}\n  host: {describe(h)}\n  mcu:  {describe(m)}")
+                            return 1
+                    distinct = len(set(host_rows))
+                    if distinct < 2:
+                        print(f"{info['core']} {path} {law}: outputs never change over {len(host_rows)} rows: "
+                              f"the comparison would prove nothing")
+                        return 1
+                    print(f"{info['core']:<14} {path:<5} {law:<11} {len(host_rows):>5} ticks identical "
+                          f"({distinct} distinct outputs)")
+                    total += len(host_rows)
+    except (BuildError, ElfError, EmuError, InputError) as e:
+        print(f"replay_check: error: {e}", file=sys.stderr)
+        return 2
+    print(f"replay_check: {total} ticks bit-identical between host and {info['core']} "
+          f"(inputs: {inp.source}; app: {info['app']})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
