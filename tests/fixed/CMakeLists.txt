@@ -49,6 +49,6 @@ vsv_host_flags(vsv_fixed_tests)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_q.cpp" AND TARGET vsv_controller_config
    AND TARGET vsv_law_q_convert)
   vsv_add_gtest(vsv_fixed_closed_loop LABEL firmware SOURCES test_closed_loop_q.cpp
-                LIBS vsv_law_q_convert vsv_controller_config)
+                LIBS vsv_law_q_convert vsv_controller_config vsv_sil vsv_plant)
   vsv_host_flags(vsv_fixed_closed_loop)
 endif()
