@@ -48,10 +48,22 @@ uint8_t vsv_e2e_crc8_j1850(const uint8_t *data, uint32_t len) {
 }
 
 uint8_t vsv_e2e_frame_crc_unchecked(uint16_t data_id, const uint8_t *data, uint8_t dlc) {
+  const uint8_t *t = vsv_e2e_crc8_table;
   uint8_t crc = (uint8_t)VSV_E2E_CRC8_START;
-  crc = vsv_e2e_crc8_table[(uint8_t)(crc ^ (uint8_t)(data_id & 0xFFu))];
-  crc = vsv_e2e_crc8_table[(uint8_t)(crc ^ (uint8_t)(data_id >> 8))];
-  crc = crc8_update(crc, &data[1], (uint32_t)dlc - 1u);
+  crc = t[(uint8_t)(crc ^ (uint8_t)(data_id & 0xFFu))];
+  crc = t[(uint8_t)(crc ^ (uint8_t)(data_id >> 8))];
+  if (dlc == VSV_CAN_DATA_MAX) {
+    /* Every frame of the protocol: unrolled (node tick budget, docs/can-protocol.md). */
+    crc = t[(uint8_t)(crc ^ data[1])];
+    crc = t[(uint8_t)(crc ^ data[2])];
+    crc = t[(uint8_t)(crc ^ data[3])];
+    crc = t[(uint8_t)(crc ^ data[4])];
+    crc = t[(uint8_t)(crc ^ data[5])];
+    crc = t[(uint8_t)(crc ^ data[6])];
+    crc = t[(uint8_t)(crc ^ data[7])];
+  } else {
+    crc = crc8_update(crc, &data[1], (uint32_t)dlc - 1u);
+  }
   return (uint8_t)(crc ^ VSV_E2E_CRC8_XOR);
 }
 

@@ -9,8 +9,7 @@
 #define VSV_NODE_MAX_SENSOR_TIMEOUT 1000u
 #define VSV_NODE_MAX_FADEC_TIMEOUT 60000u
 
-static const uint16_t k_sensor_ids[VSV_NODE_SENSOR_COUNT] = {
-    (uint16_t)VSV_CODEC_ID_POS, (uint16_t)VSV_CODEC_ID_FORCE, (uint16_t)VSV_CODEC_ID_SPEED};
+static const vsv_controller_out_t k_no_ctrl_out; /* all zero */
 
 static uint16_t u16_sat_inc(uint16_t v) { return (v < 0xFFFFu) ? (uint16_t)(v + 1u) : v; }
 static uint32_t u32_sat_inc(uint32_t v) { return (v < 0xFFFFFFFFu) ? (v + 1u) : v; }
@@ -49,7 +48,7 @@ int32_t vsv_node_config_check(const vsv_node_config_t *cfg) {
 static void reset_sensors(vsv_node_state_t *st) {
   uint32_t i;
   for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
-    (void)vsv_e2e_rx_reset(&st->rx_sensor[i]);
+    (void)vsv_e2e_rx_reset(&st->rx[i]);
     st->sample[i].fresh = 0u;
   }
   st->has_last_set = 0u;
@@ -57,6 +56,7 @@ static void reset_sensors(vsv_node_state_t *st) {
 
 int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
   int32_t rc;
+  uint32_t i;
   if (cfg == NULL || st == NULL) {
     return VSV_E_NULL;
   }
@@ -71,8 +71,16 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
     memset(st, 0, sizeof *st);
     return rc;
   }
+  for (i = 0u; i < (uint32_t)VSV_NODE_RX_COUNT; ++i) {
+    static const uint16_t ids[VSV_NODE_RX_COUNT] = {
+        (uint16_t)VSV_CODEC_ID_POS, (uint16_t)VSV_CODEC_ID_FORCE, (uint16_t)VSV_CODEC_ID_SPEED,
+        (uint16_t)VSV_CODEC_ID_DMD};
+    st->rx_cfg[i].data_id = VSV_CODEC_DATA_ID(ids[i]);
+    st->rx_cfg[i].dlc = (uint8_t)VSV_CODEC_DLC;
+    st->rx_cfg[i].max_delta_counter = cfg->max_delta_counter;
+  }
   reset_sensors(st);
-  (void)vsv_e2e_rx_reset(&st->rx_dmd);
+  (void)vsv_e2e_rx_reset(&st->rx[VSV_NODE_RX_DMD]);
   (void)vsv_e2e_tx_init(&st->tx_cmd);
   (void)vsv_e2e_tx_init(&st->tx_status);
   st->mode = (uint8_t)VSV_NODE_MODE_INIT;
@@ -86,24 +94,8 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
   return VSV_OK;
 }
 
-static int32_t sensor_index(uint16_t id) {
-  int32_t i;
-  for (i = 0; i < (int32_t)VSV_NODE_SENSOR_COUNT; ++i) {
-    if (k_sensor_ids[i] == id) {
-      return i;
-    }
-  }
-  return -1;
-}
-
-static int32_t e2e_check(const vsv_node_config_t *cfg, vsv_node_state_t *st, vsv_e2e_rx_t *rx,
-                         const vsv_can_frame_t *frame) {
-  vsv_e2e_rx_config_t rc_cfg;
-  int32_t r;
-  rc_cfg.data_id = VSV_CODEC_DATA_ID(frame->id);
-  rc_cfg.dlc = (uint8_t)VSV_CODEC_DLC;
-  rc_cfg.max_delta_counter = cfg->max_delta_counter;
-  r = vsv_e2e_check(&rc_cfg, rx, frame);
+static int32_t e2e_check(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
+  const int32_t r = vsv_e2e_check(&st->rx_cfg[idx], &st->rx[idx], frame);
   st->last_e2e = r;
   if (r == (int32_t)VSV_E2E_OK_SOME_LOST) {
     st->events |= VSV_NODE_ST_FRAMES_LOST;
@@ -115,8 +107,7 @@ static int32_t e2e_check(const vsv_node_config_t *cfg, vsv_node_state_t *st, vsv
   return VSV_OK;
 }
 
-static int32_t on_sensor(const vsv_node_config_t *cfg, vsv_node_state_t *st, int32_t idx,
-                         const vsv_can_frame_t *frame) {
+static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
   vsv_node_sample_t *s = &st->sample[idx];
   int32_t rc;
   float value = 0.0f;
@@ -124,17 +115,17 @@ static int32_t on_sensor(const vsv_node_config_t *cfg, vsv_node_state_t *st, int
   uint8_t fault = 0u;
   /* Decode before the stateful E2E check would be wrong (the counter must advance only for
    * a frame that passed the CRC), so check first, then decode. */
-  rc = e2e_check(cfg, st, &st->rx_sensor[idx], frame);
+  rc = e2e_check(st, idx, frame);
   if (rc != VSV_OK) {
     return rc;
   }
-  if (idx == (int32_t)VSV_NODE_SENSOR_POS) {
+  if (idx == (uint32_t)VSV_NODE_SENSOR_POS) {
     vsv_codec_pos_t v;
     rc = vsv_codec_decode_pos(frame, &v);
     value = v.y_m;
     tick = v.tick;
     fault = v.sensor_fault;
-  } else if (idx == (int32_t)VSV_NODE_SENSOR_FORCE) {
+  } else if (idx == (uint32_t)VSV_NODE_SENSOR_FORCE) {
     vsv_codec_force_t v;
     rc = vsv_codec_decode_force(frame, &v);
     value = v.force_n;
@@ -161,10 +152,9 @@ static int32_t on_sensor(const vsv_node_config_t *cfg, vsv_node_state_t *st, int
   return VSV_OK;
 }
 
-static int32_t on_dmd(const vsv_node_config_t *cfg, vsv_node_state_t *st,
-                      const vsv_can_frame_t *frame) {
+static int32_t on_dmd(vsv_node_state_t *st, const vsv_can_frame_t *frame) {
   vsv_codec_dmd_t v;
-  int32_t rc = e2e_check(cfg, st, &st->rx_dmd, frame);
+  int32_t rc = e2e_check(st, VSV_NODE_RX_DMD, frame);
   if (rc != VSV_OK) {
     return rc;
   }
@@ -183,21 +173,28 @@ static int32_t on_dmd(const vsv_node_config_t *cfg, vsv_node_state_t *st,
 int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                           const vsv_can_frame_t *frame) {
   int32_t rc;
-  int32_t idx;
   if (cfg == NULL || st == NULL || frame == NULL) {
     return VSV_E_NULL;
   }
   if (st->magic != VSV_NODE_MAGIC) {
     return VSV_E_STATE;
   }
-  idx = sensor_index(frame->id);
-  if (idx >= 0) {
-    rc = on_sensor(cfg, st, idx, frame);
-  } else if (frame->id == (uint16_t)VSV_CODEC_ID_DMD) {
-    rc = on_dmd(cfg, st, frame);
-  } else {
-    st->last_rx_result = VSV_NODE_IGNORED;
-    return VSV_NODE_IGNORED;
+  switch (frame->id) {
+    case VSV_CODEC_ID_POS:
+      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_POS, frame);
+      break;
+    case VSV_CODEC_ID_FORCE:
+      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_FORCE, frame);
+      break;
+    case VSV_CODEC_ID_SPEED:
+      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_SPEED, frame);
+      break;
+    case VSV_CODEC_ID_DMD:
+      rc = on_dmd(st, frame);
+      break;
+    default:
+      st->last_rx_result = VSV_NODE_IGNORED;
+      return VSV_NODE_IGNORED;
   }
   if (rc == VSV_OK) {
     st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
@@ -277,7 +274,8 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   if (out == NULL) {
     return VSV_E_NULL;
   }
-  memset(out, 0, sizeof *out);
+  out->count = 0u;
+  out->ran_law = 0u;
   if (cfg == NULL || st == NULL) {
     return VSV_E_NULL;
   }
@@ -324,7 +322,7 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u) {
     if (st->fadec_silent_ticks > cfg->fadec_timeout_ticks) {
       enter_failsafe(st, VSV_NODE_ST_FADEC_TIMEOUT);
-      (void)vsv_e2e_rx_reset(&st->rx_dmd); /* a restarted FADEC is accepted at once */
+      (void)vsv_e2e_rx_reset(&st->rx[VSV_NODE_RX_DMD]); /* a restarted FADEC: accepted at once */
     } else if (st->fadec_silent_ticks > (uint16_t)(cfg->fadec_timeout_ticks / 2u)) {
       state_bits |= VSV_NODE_ST_FADEC_SILENT;
     }
@@ -361,6 +359,9 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
       }
       /* else: a controller fault tick: its safe 0 V, counted as missed. */
     }
+  }
+  if (out->ran_law == 0u) {
+    out->ctrl = k_no_ctrl_out; /* defined contents when the law did not run */
   }
   if (st->mode != (uint8_t)VSV_NODE_MODE_ACTIVE) {
     u_v = 0.0f;

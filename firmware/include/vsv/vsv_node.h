@@ -149,9 +149,10 @@ typedef struct {
 #define VSV_NODE_DEFAULT_STATUS_PERIOD_TICKS 10u
 #define VSV_NODE_DEFAULT_MAX_DELTA_COUNTER 3u
 
-/** Index of the sensors in vsv_node_state_t. */
+/** Index of the sensors (and of the E2E receivers: the sensors, then FADEC_DMD) in
+ *  vsv_node_state_t. */
 enum { VSV_NODE_SENSOR_POS = 0, VSV_NODE_SENSOR_FORCE = 1, VSV_NODE_SENSOR_SPEED = 2,
-       VSV_NODE_SENSOR_COUNT = 3 };
+       VSV_NODE_SENSOR_COUNT = 3, VSV_NODE_RX_DMD = 3, VSV_NODE_RX_COUNT = 4 };
 
 /** Latest accepted frame of one sensor. */
 typedef struct {
@@ -172,8 +173,8 @@ typedef struct {
 /** Node state (caller-owned; initialise with vsv_node_init). Only the node writes it. */
 typedef struct {
   vsv_controller_state_t ctrl;
-  vsv_e2e_rx_t rx_sensor[VSV_NODE_SENSOR_COUNT];
-  vsv_e2e_rx_t rx_dmd;
+  vsv_e2e_rx_config_t rx_cfg[VSV_NODE_RX_COUNT]; /**< E2E receivers: set by init */
+  vsv_e2e_rx_t rx[VSV_NODE_RX_COUNT];            /**< E2E receiver states */
   vsv_e2e_tx_t tx_cmd;
   vsv_e2e_tx_t tx_status;
   vsv_node_sample_t sample[VSV_NODE_SENSOR_COUNT];
@@ -211,7 +212,8 @@ typedef struct {
   uint16_t tick;             /**< the command's Tick */
   float u_v;                 /**< the command's voltage [V] (before 0.1 mV quantisation) */
   uint32_t status;           /**< status word of this tick (as VSV_STATUS would send it) */
-  vsv_controller_out_t ctrl; /**< the controller's output (reference, estimate) if ran_law */
+  vsv_controller_out_t ctrl; /**< the controller's output (reference, estimate) if ran_law;
+                                  all zero otherwise */
 } vsv_node_output_t;
 
 /** Validates cfg (node fields and, through vsv_controller_init at ref.y_min_m, the
@@ -226,8 +228,9 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st);
 int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                           const vsv_can_frame_t *frame);
 
-/** One control tick (see the file comment). Fills *out (always at least VSV_CMD). Returns
- *  VSV_OK, VSV_E_NULL or VSV_E_STATE (then out->count = 0). O(1). */
+/** One control tick (see the file comment). Fills *out (always at least VSV_CMD; frames[1]
+ *  only when count == 2). Returns VSV_OK, VSV_E_NULL or VSV_E_STATE (then out->count = 0 and
+ *  the rest of *out is not written). O(1). */
 int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                       vsv_node_output_t *out);
 
