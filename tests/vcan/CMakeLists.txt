@@ -6,6 +6,11 @@
 #    a candump -l capture, run INSIDE a User-Mode Linux guest with a real vcan0 by
 #    tools/uml/run-in-uml.sh (directly on the host if its kernel has vcan). One ctest test per
 #    guest run; it fails if the gtest binary or the job fails in the guest.
+if(NOT TARGET vsv_transport)
+  message(STATUS "tests/vcan skipped: hil (vsv_transport) is not in VSV_PARTS")
+  return()
+endif()
+
 vsv_add_gtest(vsv_transport_test LABEL sil
     SOURCES bus_contract_test.cpp inproc_bus_test.cpp candump_log_test.cpp socketcan_host_test.cpp
     LIBS vsv_transport)
