@@ -60,12 +60,24 @@ add_test(NAME cross_budgets
 set_tests_properties(cross_budgets PROPERTIES LABELS cross
                      FIXTURES_REQUIRED "cross_cortex-m4f;cross_cortex-m0plus")
 
+# Rows: 300 synthetic + the edge rows on the M4F; 120 on the M0+ (soft-float: ~10x the
+# instructions, and the emulator's per-instruction hook is what costs).
+set(rows_cortex-m4f 300)
+set(rows_cortex-m0plus 120)
 foreach(core IN LISTS cores)
   if(have_host_bench)
     add_test(NAME cross_replay_${core}
              COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/${core}
-                     --host $<TARGET_FILE:vsv_bench_host> -n 300 --edge)
+                     --host $<TARGET_FILE:vsv_bench_host> -n ${rows_${core}} --edge)
     set_tests_properties(cross_replay_${core} PROPERTIES LABELS cross FIXTURES_REQUIRED cross_${core}
                          TIMEOUT 900)
   endif()
 endforeach()
+# Negative control: an 8-ulp change of one input (y of row 40) on the MCU side must be reported.
+if(have_host_bench)
+  add_test(NAME cross_replay_negative_control
+           COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/cortex-m4f
+                   --host $<TARGET_FILE:vsv_bench_host> -n 60 --perturb-row 40)
+  set_tests_properties(cross_replay_negative_control PROPERTIES LABELS cross
+                       FIXTURES_REQUIRED cross_cortex-m4f)
+endif()

@@ -22,6 +22,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_runner import LAWS, OUT_SIZE, run_law, run_node  # noqa: E402
 from emu import EmuError, McuEmulator  # noqa: E402
@@ -60,6 +62,16 @@ def run_host(host: str, path: str, law: str, inp_file: Path, out_file: Path) -> 
     return rows
 
 
+def perturbed(inp, row: int):
+    from inputs import Inputs
+    if row >= len(inp):
+        raise InputError(f"--perturb-row {row}: only {len(inp)} rows")
+    rows = inp.rows.copy()
+    bits = rows[row:row + 1, 1].view(np.uint32)
+    bits ^= 8  # 8 ulp of y (~1e-7 m at mid-stroke): more than the 2e-8 m LSB of EHA_POS
+    return Inputs(inp.tick, rows, inp.source + f" (row {row} perturbed)")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("build_dir")
@@ -69,6 +81,10 @@ def main(argv=None) -> int:
     ap.add_argument("--edge", action="store_true")
     ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
     ap.add_argument("--paths", default="law,node")
+    ap.add_argument("--perturb-row", type=int, default=-1,
+                    help="negative control: change y_m of this row by 8 ulp (xor of mantissa bit 3) on the "
+                         "MCU side only; exit 0 only if every comparison then reports a mismatch "
+                         "at that row or later (and none before)")
     a = ap.parse_args(argv)
     try:
         info = load_build(a.build_dir)
@@ -95,10 +111,21 @@ def main(argv=None) -> int:
                 for law in laws:
                     host_rows = run_host(a.host, path, law, inp_file, Path(td) / f"{path}-{law}.hex")
                     emu = McuEmulator(info["bench_elf"], info["core"])
-                    mcu_rows, _ = (run_law(emu, law, inp) if path == "law" else run_node(emu, law, inp))
+                    mcu_inp = perturbed(inp, a.perturb_row) if a.perturb_row >= 0 else inp
+                    mcu_rows, _ = (run_law(emu, law, mcu_inp) if path == "law" else run_node(emu, law, mcu_inp))
                     if len(host_rows) != len(mcu_rows):
                         print(f"{info['core']} {path} {law}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
                         return 1
+                    if a.perturb_row >= 0:
+                        diff = [k for k, (h, m) in enumerate(zip(host_rows, mcu_rows)) if h != m]
+                        if not diff or diff[0] < a.perturb_row:
+                            print(f"negative control FAILED: {info['core']} {path} {law}: an 8-ulp change of "
+                                  f"row {a.perturb_row} gave first difference at {diff[:1] or 'none'}")
+                            return 1
+                        print(f"{info['core']:<14} {path:<5} {law:<11} 8-ulp input change at row "
+                              f"{a.perturb_row} detected ({len(diff)} rows differ)")
+                        total += 1
+                        continue
                     for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
                         if h != m:
                             print(f"MISMATCH {info['core']} {path} {law} at row {k} (tick {int(inp.tick[k])}), "
@@ -116,6 +143,9 @@ def main(argv=None) -> int:
     except (BuildError, ElfError, EmuError, InputError) as e:
         print(f"replay_check: error: {e}", file=sys.stderr)
         return 2
+    if a.perturb_row >= 0:
+        print(f"replay_check: negative control passed: {total} comparisons detected the change")
+        return 0
     print(f"replay_check: {total} ticks bit-identical between host and {info['core']} "
           f"(inputs: {inp.source}; app: {info['app']})")
     return 0
