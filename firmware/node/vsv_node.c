@@ -38,8 +38,8 @@ int32_t vsv_node_config_check(const vsv_node_config_t *cfg) {
   if (cfg->max_delta_counter < 1u || cfg->max_delta_counter > VSV_E2E_MAX_DELTA_LIMIT) {
     return VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA;
   }
-  /* NaN fails this test too; the controller's own check then also runs. */
-  if (!(cfg->ctrl.u_max_v <= VSV_CODEC_VOLT_MAX_V)) {
+  /* A NaN passes here and is named by the controller's own check (ctrl.u_max_v). */
+  if (cfg->ctrl.u_max_v > VSV_CODEC_VOLT_MAX_V) {
     return VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME;
   }
   return VSV_OK;

@@ -545,8 +545,8 @@ TEST(Node, ConfigErrorsNameTheField) {
   cfg = node_config();
   cfg.ctrl.u_max_v = 400.0f;
   EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME);
-  cfg.ctrl.u_max_v = NAN;
-  EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME);
+  cfg.ctrl.u_max_v = NAN;  // named by the controller's check
+  EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_CTRL_F_UMAX);
   cfg = node_config();
   cfg.ctrl.ref.rise_time_s = -1.0f;  // the controller's own check
   const int32_t rc = vsv_node_init(&cfg, &st);
