@@ -99,6 +99,7 @@ TEST(SilMetrics, ChatterCountsReversalsOfTheIncrementInTheSteadyWindow) {
   EXPECT_NEAR(m.chatter_per_s, 199.0 / 0.2, 1e-6);
   EXPECT_LE(m.chatter_per_s, 1.0 / h);
   EXPECT_NEAR(m.chatter_tv_v_s, 200.0 * 2.0 / 0.2, 1e-6);
+  EXPECT_NEAR(m.du_rms_v, 2.0, 1e-12);
 
   // A monotonic ramp has no reversals; increments in the dead-band are ignored.
   for (std::size_t k = 0; k <= n; ++k) s[k].u_v = 0.5 * static_cast<double>(k) * h;

@@ -87,7 +87,19 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
       rs.sets = spec.sets;
       rs.path = spec.path;
       rs.out_dir = (fs::path(spec.out_dir) / (ctl + "_" + scn)).string();
-      CompareEntry e{ctl, scn, run_sil(rs)};
+      CompareEntry e{ctl, scn, RunResult{}};
+      try {
+        e.result = run_sil(rs);
+      } catch (const SilError& err) {
+        // One pair that cannot start (e.g. a law whose configuration is invalid at this tick)
+        // does not stop the comparison: it is reported with its reason.
+        e.result.verdict = Verdict::config_error;
+        e.result.reason = err.what();
+        e.result.controller = ctl;
+        e.result.scenario_name = scn;
+        e.result.plant_name = spec.plant;
+        e.result.tick_s = static_cast<double>(spec.tick_us) * 1e-6;
+      }
       e.result.samples.clear();
       e.result.samples.shrink_to_fit();
       entries.push_back(std::move(e));
@@ -100,6 +112,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
   j["tick_s"] = tick_s;
   j["plant"] = entries.empty() ? spec.plant : entries.front().result.plant_name;
   j["path"] = to_string(spec.path);
+  j["m_kg"] = entries.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(entries.front().result.m_kg);
   j["error"] = "e = y - yd [m] (not x11 = m e; ratios do not depend on m)";
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (const auto& e : entries) {
@@ -191,7 +204,8 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
               << "  steady " << cell(m.steady_error_m * 1e6, "%.2f") << " um"
               << "  max|u| " << cell(m.max_abs_u_v, "%.2f") << " V"
               << "  rms u " << cell(m.rms_u_v, "%.2f") << " V"
-              << "  chatter " << cell(m.chatter_per_s, "%.1f") << " /s";
+              << "  chatter " << cell(m.chatter_per_s, "%.1f") << " /s"
+              << "  du rms " << cell(m.du_rms_v, "%.2f") << " V";
       }
       if (e->result.verdict != Verdict::ok) table << "  (" << e->result.reason << ")";
       table << "\n";

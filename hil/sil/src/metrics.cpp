@@ -76,7 +76,9 @@ Metrics compute_metrics(const std::vector<MetricSample>& s, const MetricOptions&
   }
 
   // Steady window: the last steady_window_fraction of the run, not before the last change.
-  const double w_start = std::max(t_end - opt.steady_window_fraction * span, s[k_change].t_s);
+  // (a relative tolerance keeps a grid point that is the window start inside the window)
+  const double w_start =
+      std::max(t_end - opt.steady_window_fraction * span, s[k_change].t_s) - 1e-9 * span;
   std::size_t k0 = 0;
   while (k0 < n - 1 && s[k0].t_s < w_start) ++k0;
   if (k0 >= n - 1) k0 = n - 2;  // at least two samples
@@ -92,10 +94,11 @@ Metrics compute_metrics(const std::vector<MetricSample>& s, const MetricOptions&
   // Chatter: sign reversals of du in the window, with a dead-band.
   int last_sign = 0;
   std::size_t reversals = 0;
-  double tv = 0.0;
+  double tv = 0.0, du2 = 0.0;
   for (std::size_t k = k0 + 1; k < n; ++k) {
     const double du = s[k].u_v - s[k - 1].u_v;
     tv += std::fabs(du);
+    du2 += du * du;
     if (std::fabs(du) <= opt.chatter_deadband_v) continue;
     const int sign = du > 0.0 ? 1 : -1;
     if (last_sign != 0 && sign != last_sign) ++reversals;
@@ -103,6 +106,7 @@ Metrics compute_metrics(const std::vector<MetricSample>& s, const MetricOptions&
   }
   m.chatter_per_s = static_cast<double>(reversals) / w_span;
   m.chatter_tv_v_s = tv / w_span;
+  m.du_rms_v = std::sqrt(du2 / static_cast<double>(n - 1 - k0));
   return m;
 }
 

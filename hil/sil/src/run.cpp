@@ -31,6 +31,7 @@ const char* to_string(Verdict v) {
     case Verdict::plant_failure: return "plant_failure";
     case Verdict::controller_fault: return "controller_fault";
     case Verdict::lockstep_error: return "lockstep_error";
+    case Verdict::config_error: return "config_error";
   }
   return "?";
 }
@@ -231,6 +232,7 @@ RunResult run_sil(const RunSpec& spec) {
   res.tick_s = static_cast<double>(spec.tick_us) * 1e-6;
   res.duration_s = spec.duration_s ? *spec.duration_s : ctx.sil.duration_s;
   ctx.m_kg = pp.m_kg;
+  res.m_kg = pp.m_kg;
   ctx.tick_us = spec.tick_us;
   ctx.params_dir = params_dir;
 
@@ -327,7 +329,11 @@ RunResult run_sil(const RunSpec& spec) {
   link->finish();
   res.frames_logged = link->frames_logged();
   if (trace) trace->close();
-  if (res.samples.size() >= 2) res.metrics = compute_metrics(res.samples);
+  if (res.samples.size() >= 2) {
+    MetricOptions mo;
+    mo.chatter_deadband_v = 0.01 * pp.u_max_v;
+    res.metrics = compute_metrics(res.samples, mo);
+  }
 
   if (!out.empty()) {
     const auto j = result_json(res, spec, ctx, link->stats(), sim.health(), sim.stats());

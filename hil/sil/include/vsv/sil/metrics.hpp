@@ -18,7 +18,11 @@
 //   chatter        sign reversals of the voltage increment du_k = u_k - u_k-1 per second in the
 //                  steady window; increments with |du| <= chatter_deadband_v are ignored (they
 //                  neither count nor break a run of equal signs). Upper limit: 1 / tick_s.
+//                  The runner sets the dead-band to 1 % of the drive limit u_max_v (2.7 V on the
+//                  identified plant), so sensor-noise jitter of a fraction of a volt does not
+//                  count and a switching (bang-bang) law counts fully.
 //   chatter_tv_v_s total variation sum |du_k| per second in the steady window [V/s].
+//   du_rms_v       RMS of du_k in the steady window [V] (jitter amplitude per tick).
 // Thread safety: pure functions on values.
 #pragma once
 
@@ -51,6 +55,7 @@ struct Metrics {
   double rms_u_v = 0.0;
   double chatter_per_s = 0.0;
   double chatter_tv_v_s = 0.0;
+  double du_rms_v = 0.0;
   double steady_window_start_s = 0.0;
   double steady_window_end_s = 0.0;
   std::size_t samples = 0;

@@ -29,6 +29,8 @@ enum class Verdict {
   plant_failure,     ///< the integrator failed (non-finite state, CVODE error)
   controller_fault,  ///< the controller raised a fault status bit
   lockstep_error,    ///< a frame of the tick was missing or failed its E2E check
+  config_error,      ///< compare only: the run could not start (e.g. the controller config is
+                     ///< invalid at this tick); `run` reports this as an input error instead
 };
 const char* to_string(Verdict v);
 const char* to_string(LinkPath p);
@@ -61,6 +63,7 @@ struct RunResult {
   double tick_s = 0.0;
   double duration_s = 0.0;
   std::string plant_name, scenario_name, controller;
+  double m_kg = 0.0;           ///< plant mass (x11 = m e)
   std::optional<Metrics> metrics;  ///< empty if fewer than 2 rows
   std::uint64_t frames_logged = 0;
   std::vector<MetricSample> samples;  ///< kept for compare (not written)
