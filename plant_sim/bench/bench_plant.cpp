@@ -6,7 +6,7 @@
 //
 // Usage: vsv_plant_bench [--plant NAME] [--scenario NAME] [--reps N] [--rtol-y X] [--rtol-ydot X] [--rtol-p X] [--rtol-omega X]
 //                        [--atol-y X] [--atol-ydot X] [--atol-p X] [--atol-omega X]
-//                        [--max-order Q] [--h0 S] [--no-reinit]
+//                        [--max-order Q] [--h0 S] [--reinit|--no-reinit] [--no-split]
 // The defaults are the Simulator's SimOptions defaults (what the harness gets).
 #include <algorithm>
 #include <chrono>
@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
     else if (a == "--max-order") opt.max_order = std::atoi(next());
     else if (a == "--h0") opt.init_step_s = std::atof(next());
     else if (a == "--no-reinit") opt.reinit_on_input_change = false;
+    else if (a == "--reinit") opt.reinit_on_input_change = true;
+    else if (a == "--no-split") opt.split_motor_lag = false;
     else {
       std::fprintf(stderr, "vsv_plant_bench: unknown option %s\n", a.c_str());
       return 2;
@@ -128,10 +130,12 @@ int main(int argc, char** argv) {
     ref.atol_p_pa = 1e-6;
     ref.atol_omega_rad_s = 1e-12;
     ref.reinit_on_input_change = true;
+    ref.split_motor_lag = false;  // the reference integrates the unsplit ODE, restarted at every tick
+    ref.max_order = 5;
     std::printf("plant '%s', scenario '%s', %d ticks of %.0f us, options:\n  rtol y %g, ydot %g, p %g, omega %g; atol y %g m, ydot %g m/s, "
-                "p %g Pa, omega %g rad/s; max order %d, reinit on input change %s\n",
+                "p %g Pa, omega %g rad/s; max order %d, split motor lag %s, reinit on input change %s\n",
                 p.name.c_str(), s.name.c_str(), kTicks, kDt * 1e6, opt.rtol_y, opt.rtol_ydot, opt.rtol_p,
-                opt.rtol_omega, opt.atol_y_m, opt.atol_ydot_m_s, opt.atol_p_pa, opt.atol_omega_rad_s, opt.max_order, opt.reinit_on_input_change ? "yes" : "no");
+                opt.rtol_omega, opt.atol_y_m, opt.atol_ydot_m_s, opt.atol_p_pa, opt.atol_omega_rad_s, opt.max_order, opt.split_motor_lag ? "yes" : "no", opt.reinit_on_input_change ? "yes" : "no");
     for (const auto& seq : sequences(hold)) {
       const Result r_ref = run(p, s, ref, seq.u);
       std::vector<double> times;

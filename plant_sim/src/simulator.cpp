@@ -19,14 +19,17 @@
  * g0 = ±(S1 P1 - S2 P2 - F̄f - ΔFf - ΔF) (direction +1) releases it. Each switch is a
  * CVodeReInit at the event time.
  *
- * Method: BDF (variable order <= max_order, default 5, stability-limit detection on), Newton
+ * Method: BDF (variable order <= max_order, default 2, stability-limit detection on), Newton
  * iteration, SUNDIALS dense linear solver with the analytic Jacobian, per-state tolerances
  * through an error-weight function: ewt_i = 1/(rtol_i |x_i| + atol_i) with
  * rtol = [rtol_y, rtol_ydot, rtol_p, rtol_p, rtol_omega], atol = [atol_y, atol_ydot, atol_p,
- * atol_p, atol_omega] (SimOptions; defaults [1e-8, 1e-3, 1e-4, 1e-4, 1e-6] and
- * [1e-10 m, 1e-4 m/s, 100 Pa, 100 Pa, 1e-6 rad/s]).
- * A change of u at a tick is a jump of ω̇: the solver is restarted there (CVodeReInit) unless
- * SimOptions::reinit_on_input_change is false.
+ * atol_p, atol_omega] (SimOptions; defaults [1e-8, 1e-3, 1e-4, 1e-4, 3e-7] and
+ * [1e-10 m, 1e-4 m/s, 100 Pa, 100 Pa, 3e-7 rad/s]).
+ * Motor-lag split (default): CVODE integrates ω̃ = ω - φ(t), where φ is the exact ZOH solution
+ * of the nominal motor lag φ̇ = (k̄m u_k - Bm φ)/Ja over the tick; the command step then enters
+ * the solver's ODE only continuously, and no restart is needed at each tick.
+ * Without the split, a change of u at a tick is a jump of ω̇ and the solver must be restarted
+ * there (SimOptions::reinit_on_input_change) to stay accurate.
  * CVodeSetStopTime(t_k+1) before every tick: the solver never steps past the next command.
  * -------------------------------------------------------------------------- */
 #include "vsv/plant/simulator.hpp"
@@ -69,6 +72,7 @@ struct Simulator::Impl {
   double reltol[kNumStates] = {0, 0, 0, 0, 0};
   RodMode mode = RodMode::Free;
   double u_applied_v = 0.0;  // read by the callbacks
+  double phi_k = 0.0, phi_inf = 0.0, t_k = 0.0, lag_rate = 0.0, km_k = 0.0;  // motor-lag split
   double t_s = 0.0;
   Health health;
   SolverStats base;          // counters accumulated before the last CVodeReInit
@@ -90,12 +94,34 @@ struct Simulator::Impl {
         a(kNumStates, ctx.get()), ls(y.get(), a.get(), ctx.get()), cv(ctx.get()), rng(ss.sensor_seed) {}
 
   // ---- CVODE callbacks ---------------------------------------------------------------
+  // ---- motor-lag split (SimOptions::split_motor_lag) -----------------------------------
+  // ω = ω̃ + φ(t) with φ̇ = (km_k u_k - Bm φ)/Ja solved exactly over the tick (ZOH):
+  //   φ(t) = φ_k + (km_k u_k/Bm - φ_k) (1 - exp(-(Bm/Ja)(t - t_k))),
+  // km_k = k̄m + Δkm(t_k) (the torque coefficient frozen at the tick start; the small remainder
+  // (Δkm(t) - Δkm(t_k)) u_k stays in ω̃'s equation and vanishes at t_k).
+  // CVODE integrates ω̃ (state index kOmega), whose derivative has no jump at a tick.
+  double phi_at(double t) const {
+    if (!opt.split_motor_lag) return 0.0;
+    return phi_k + (phi_inf - phi_k) * (-std::expm1(-lag_rate * (t - t_k)));
+  }
+  double phidot_at(double t) const {
+    if (!opt.split_motor_lag) return 0.0;
+    return (km_k * u_applied_v - p.Bm_n_m_s_rad * phi_at(t)) / p.Ja_kg_m2;
+  }
+  // Physical state from the solver state at time t.
+  void physical(const double* xs, double t, double* xp) const {
+    for (int i = 0; i < kNumStates; ++i) xp[i] = xs[i];
+    xp[kOmega] = xs[kOmega] + phi_at(t);
+  }
+
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    const double* x = N_VGetArrayPointer(yv);
+    double x[kNumStates];
+    self->physical(N_VGetArrayPointer(yv), t, x);
     double* dx = N_VGetArrayPointer(ydot);
     const Disturbances d = self->unc.at(t);
     if (!eha_rhs(self->p, self->mode, self->u_applied_v, d, x, dx)) return 1;  // recoverable
+    dx[kOmega] -= self->phidot_at(t);
     for (int i = 0; i < kNumStates; ++i)
       if (!std::isfinite(dx[i])) return 1;
     return 0;
@@ -104,7 +130,8 @@ struct Simulator::Impl {
   static int jac(realtype t, N_Vector yv, N_Vector /*fy*/, SUNMatrix jm, void* user, N_Vector, N_Vector,
                  N_Vector) {
     auto* self = static_cast<Impl*>(user);
-    const double* x = N_VGetArrayPointer(yv);
+    double x[kNumStates];
+    self->physical(N_VGetArrayPointer(yv), t, x);  // ∂/∂ω̃ = ∂/∂ω: same Jacobian
     const Disturbances d = self->unc.at(t);
     double j[kNumStates][kNumStates];
     if (!eha_jacobian(self->p, self->mode, self->u_applied_v, d, x, j)) return 1;
@@ -243,7 +270,8 @@ struct Simulator::Impl {
   }
 
   State state() const {
-    const double* x = y.data();
+    double x[kNumStates];
+    physical(y.data(), t_s, x);
     State s;
     s.y_m = x[kY];
     s.ydot_m_s = x[kYdot];
@@ -254,7 +282,8 @@ struct Simulator::Impl {
   }
 
   Sensors true_sensors() const {
-    const double* x = y.data();
+    double x[kNumStates];
+    physical(y.data(), t_s, x);
     Sensors s;
     s.y_m = x[kY];
     s.force_n = p.S1_m2 * x[kP1] - p.S2_m2 * x[kP2];
@@ -353,18 +382,29 @@ struct Simulator::Impl {
     if (std::fabs(u) > p.u_max_v) ++health.saturated_ticks;
     const double u_new = std::clamp(u, -p.u_max_v, p.u_max_v);
     const bool restart = opt.reinit_on_input_change && base.ticks > 0 && u_new != u_applied_v;
-    u_applied_v = u_new;
-    if (restart) reinit_at(t_s);
 
     double backup[kNumStates];
     std::copy(y.data(), y.data() + kNumStates, backup);
     const RodMode mode_before = mode;
     const double t_before = t_s;
+    const double bk_phi_k = phi_k, bk_phi_inf = phi_inf, bk_t_k = t_k, bk_u = u_applied_v, bk_km = km_k;
     auto restore = [&]() {
       std::copy(backup, backup + kNumStates, y.data());
       mode = mode_before;
       t_s = t_before;
+      phi_k = bk_phi_k;
+      phi_inf = bk_phi_inf;
+      t_k = bk_t_k;
+      u_applied_v = bk_u;
+      km_k = bk_km;
     };
+    // New tick: φ continues continuously from the last tick, towards the new command's speed.
+    phi_k = phi_at(t_s);
+    t_k = t_s;
+    u_applied_v = u_new;
+    km_k = p.km_n_m_v + unc.channel(kDkm, t_s);
+    phi_inf = km_k * u_new / p.Bm_n_m_s_rad;
+    if (restart) reinit_at(t_s);
 
     sun::check(CVodeSetStopTime(cv.get(), t_end), "CVodeSetStopTime");
     double t_cur = t_s;
@@ -407,8 +447,10 @@ struct Simulator::Impl {
     }
     t_s = t_end;
 
-    // Physical bounds and health.
-    double* x = y.data();
+    // Physical bounds and health (on the physical state; x[kOmega] is ω).
+    double* xs = y.data();
+    double x[kNumStates];
+    physical(xs, t_s, x);
     std::ostringstream bad;
     bad.precision(6);
     for (int i = 0; i < kNumStates; ++i)
@@ -426,8 +468,13 @@ struct Simulator::Impl {
       restore();
       return fail(AdvanceStatus::Diverged, msg);
     }
-    // Tiny root-location overshoot is clipped onto the stroke.
-    x[kY] = std::clamp(x[kY], 0.0, p.l_m);
+    // Tiny root-location overshoot is clipped onto the stroke; a held rod is exactly on its stop
+    // (the corrector leaves roundoff of ~1e-16 in the frozen components).
+    xs[kY] = std::clamp(xs[kY], 0.0, p.l_m);
+    if (mode != RodMode::Free) {
+      xs[kY] = (mode == RodMode::HeldLow) ? 0.0 : p.l_m;
+      xs[kYdot] = 0.0;
+    }
     if (pmin < p.p_vapour_pa) ++health.cavitation_ticks;
     const ValveFlows q = valve_flows(p, x[kP1], x[kP2]);
     if (q.check1_m3_s > 0.0 || q.check2_m3_s > 0.0) ++health.check_valve_ticks;
@@ -452,6 +499,8 @@ Simulator::Simulator(const PlantParams& plant, const ScenarioParams& scenario, c
   if (opt.max_order < 1 || opt.max_order > 5) throw std::runtime_error("SimOptions: max_order must be in 1..5");
   if (!std::isfinite(opt.t0_s)) throw std::runtime_error("SimOptions: t0_s must be finite");
   s.t_s = opt.t0_s;
+  s.t_k = opt.t0_s;
+  s.lag_rate = plant.Bm_n_m_s_rad / plant.Ja_kg_m2;
   State s0;
   if (opt.use_initial_state) {
     s0 = opt.initial_state;

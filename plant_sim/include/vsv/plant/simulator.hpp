@@ -60,17 +60,23 @@ struct SimOptions {
   double rtol_y = 1e-8;
   double rtol_ydot = 1e-3;
   double rtol_p = 1e-4;
-  double rtol_omega = 1e-6;
+  double rtol_omega = 3e-7;
   double atol_y_m = 1e-10;
   double atol_ydot_m_s = 1e-4;
   double atol_p_pa = 100.0;
-  double atol_omega_rad_s = 1e-6;
+  double atol_omega_rad_s = 3e-7;
   long max_steps_per_tick = 100000; ///< CVodeSetMaxNumSteps
-  int max_order = 5;                ///< CVodeSetMaxOrd (1..5)
+  /// CVodeSetMaxOrd (1..5). 2: BDF2 is A-stable and damps the unresolved oil-column mode,
+  /// whose eigenvalues (86° from the negative real axis) lie outside the stability wedges of
+  /// BDF3-5; measured 1-2 steps per 1 kHz tick instead of 2-5 (docs/plant.md §7).
+  int max_order = 2;
   bool stab_lim_det = true;         ///< CVodeSetStabLimDet (BDF order >= 3 near the oil mode)
-  bool reinit_on_input_change = true;  ///< CVodeReInit when u changes (a ZOH step is a
-                                       ///< discontinuity of ω̇: restart instead of letting the
-                                       ///< BDF history fail its error test on it)
+  /// Integrate ω = ω̃ + φ(t), with the nominal motor lag φ̇ = (k̄m u - Bm φ)/Ja solved exactly
+  /// per tick, so a command step is no discontinuity of the solver's ODE (docs/plant.md §7).
+  bool split_motor_lag = true;
+  /// CVodeReInit at every command change (the textbook treatment of a ZOH discontinuity;
+  /// needed for accuracy when split_motor_lag is false, costly).
+  bool reinit_on_input_change = false;
   double init_step_s = 0.0;         ///< first step after a (re)start; 0 = CVODE's estimate
   double y0_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: scenario y0_frac * l
   double t0_s = 0.0;
