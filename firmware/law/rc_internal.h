@@ -12,6 +12,15 @@ extern "C" {
 
 /** Field-by-field validation shared by vsv_rc_init and vsv_rc_literal_init. */
 int32_t vsv_rc_check_config(const vsv_rc_config_t *c);
+/** d/dmu of vsv_rc_boundary (0 outside the layer). */
+float vsv_rc_boundary_slope(float mu, float rho, float eps);
+/** Rigid-fluid rod speed per motor speed G(y) = (L1 + L2) kq / (L1 S1 + L2 S2) [m/rad]. */
+float vsv_rc_flow_gain(const vsv_rc_config_t *c, float y_m);
+/** min(1, dist_bw / load_est_w): fraction of dFf + dF left after the disturbance estimate. */
+float vsv_rc_dist_frac(const vsv_rc_config_t *c);
+void vsv_rc_diag_clear(vsv_rc_diag_t *d);
+/** Largest admissible loop-2 gain per tick (docs/control-law.md). */
+#define VSV_RC_G2_MAX 0.5f
 
 #ifdef __cplusplus
 }

@@ -146,6 +146,7 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
     out_safe(out, status);
     out->ydot_est_m_s = st->est.vhat_m_s;
     st->u_prev_v = 0.0f;
+    vsv_rc_notify_output(&st->rc, 0.0f);
     return VSV_OK;
   }
   /* 2. velocity estimate */
@@ -153,6 +154,7 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
   if (rc != VSV_OK) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev_v = 0.0f;
+    vsv_rc_notify_output(&st->rc, 0.0f);
     return VSV_OK;
   }
   out->ydot_est_m_s = vhat;
@@ -180,6 +182,7 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
   if (rc != VSV_OK || !vsv_finite(u)) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev_v = 0.0f;
+    vsv_rc_notify_output(&st->rc, 0.0f);
     return VSV_OK;
   }
   /* 5. saturation */
@@ -199,6 +202,9 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
   out->u_v = u;
   out->status = status;
   st->u_prev_v = u;
+  if (cfg->law == VSV_LAW_RC) {
+    vsv_rc_notify_output(&st->rc, u);
+  }
   return VSV_OK;
 }
 
@@ -259,7 +265,9 @@ static const char *const k_rc_prefixed[2][VSV_RC_F_LAST - VSV_RC_F_TICK] = {
      "rc.k2", "rc.k3", "rc.beta1", "rc.beta2", "rc.eps1", "rc.eps2", "rc.eps3", "rc.q11",
      "rc.q12", "rc.q2", "rc.q3", "rc.dFf_max_n", "rc.dF_max_n", "rc.dQc1_max_m3_s",
      "rc.dQc2_max_m3_s", "rc.ddq_max_m3_s", "rc.dQ_max_m3_s", "rc.dTb_max_nm",
-     "rc.dkm_max_nm_v (must be < km_nm_v)", "rc.vel_err_max_m_s"},
+     "rc.dkm_max_nm_v (must be < km_nm_v)", "rc.vel_err_max_m_s",
+     "rc.pump_torque_coupling", "rc.u_max_v", "rc.load_est_w_rad_s (w * tick_s must be < 0.5)",
+     "rc.dist_bw_rad_s"},
     {"rc_literal.tick_s", "rc_literal.S1_m2", "rc_literal.S2_m2", "rc_literal.mass_kg",
      "rc_literal.beta_e_pa", "rc_literal.V0_m3", "rc_literal.kq_m3_rad", "rc_literal.km_nm_v",
      "rc_literal.Ja_kgm2", "rc_literal.Bm_nms_rad", "rc_literal.Bp_ns_m", "rc_literal.stroke_m",
@@ -270,7 +278,8 @@ static const char *const k_rc_prefixed[2][VSV_RC_F_LAST - VSV_RC_F_TICK] = {
      "rc_literal.q3", "rc_literal.dFf_max_n", "rc_literal.dF_max_n", "rc_literal.dQc1_max_m3_s",
      "rc_literal.dQc2_max_m3_s", "rc_literal.ddq_max_m3_s", "rc_literal.dQ_max_m3_s",
      "rc_literal.dTb_max_nm", "rc_literal.dkm_max_nm_v (must be < km_nm_v)",
-     "rc_literal.vel_err_max_m_s"}};
+     "rc_literal.vel_err_max_m_s", "rc_literal.pump_torque_coupling", "rc_literal.u_max_v",
+     "rc_literal.load_est_w_rad_s", "rc_literal.dist_bw_rad_s"}};
 
 const char *vsv_controller_config_field_name(int32_t code) {
   int32_t field;

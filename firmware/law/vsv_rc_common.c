@@ -83,5 +83,43 @@ int32_t vsv_rc_check_config(const vsv_rc_config_t *c) {
     return VSV_CFG_ERR(VSV_RC_F_DKM);
   }
   if (!vsv_nonneg(c->vel_err_max_m_s)) return VSV_CFG_ERR(VSV_RC_F_VERR);
+  if (!vsv_in_range(c->pump_torque_coupling, 0.0f, 1.0f)) return VSV_CFG_ERR(VSV_RC_F_COUPLING);
+  if (!vsv_positive(c->u_max_v)) return VSV_CFG_ERR(VSV_RC_F_UMAX);
+  if (!vsv_positive(c->load_est_w_rad_s) || !(c->load_est_w_rad_s * c->tick_s < 0.5f)) {
+    return VSV_CFG_ERR(VSV_RC_F_WL);
+  }
+  if (!vsv_nonneg(c->dist_bw_rad_s)) return VSV_CFG_ERR(VSV_RC_F_WDIST);
   return VSV_OK;
+}
+
+float vsv_rc_boundary_slope(float mu, float rho, float eps) {
+  float x;
+  if (mu > eps || mu < -eps) {
+    return 0.0f;
+  }
+  x = 0.5f * VSV_LAW_PI * mu / eps;
+  /* cos(x) = sin(pi/2 - |x|) on [-pi/2, pi/2] */
+  return -rho * (0.5f * VSV_LAW_PI / eps) * vsv_rc_sin_half_pi(0.5f * VSV_LAW_PI - fabsf(x));
+}
+
+float vsv_rc_flow_gain(const vsv_rc_config_t *c, float y_m) {
+  float y = vsv_clampf(y_m, 0.0f, c->stroke_m);
+  float l1 = c->beta_e_pa / (c->V0_m3 / c->S1_m2 + y);
+  float l2 = c->beta_e_pa / (c->V0_m3 / c->S2_m2 + (c->stroke_m - y));
+  return (l1 + l2) * c->kq_m3_rad / (l1 * c->S1_m2 + l2 * c->S2_m2);
+}
+
+float vsv_rc_dist_frac(const vsv_rc_config_t *c) {
+  float f = c->dist_bw_rad_s / c->load_est_w_rad_s;
+  return (f < 1.0f) ? f : 1.0f;
+}
+
+void vsv_rc_diag_clear(vsv_rc_diag_t *d) {
+  d->u1_n = 0.0f;
+  d->u1_dot_n_s = 0.0f;
+  d->u2_rad_s = 0.0f;
+  d->z2_n = 0.0f;
+  d->z3_rad_s = 0.0f;
+  d->mu[0] = d->mu[1] = d->mu[2] = 0.0f;
+  d->rho[0] = d->rho[1] = d->rho[2] = 0.0f;
 }

@@ -43,7 +43,8 @@ int32_t vsv_vel_est_init(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *s
   if (!vsv_finite(y0_m)) {
     return VSV_E_RANGE;
   }
-  st->yhat_m = y0_m;
+  st->y_ref_m = y0_m;
+  st->yhat_off_m = 0.0f;
   st->bhat_m_s = 0.0f;
   st->vhat_m_s = 0.0f;
   st->magic = VSV_VEL_MAGIC;
@@ -59,7 +60,7 @@ float vsv_vel_est_flow_gain(const vsv_vel_est_config_t *cfg, float y_m) {
 
 int32_t vsv_vel_est_step(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st, float y_m,
                          float omega_rad_s, float *vhat_m_s) {
-  float v_flow, err, l1, l2, vhat, yn, bn;
+  float v_flow, err, l1, l2, vhat, off_n, bn;
   if (cfg == NULL || st == NULL || vhat_m_s == NULL) {
     return VSV_E_NULL;
   }
@@ -69,14 +70,17 @@ int32_t vsv_vel_est_step(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *s
   v_flow = (cfg->mode == VSV_VEL_EST_FLOW) ? vsv_vel_est_flow_gain(cfg, y_m) * omega_rad_s : 0.0f;
   l1 = 2.0f * cfg->zeta * cfg->w0_rad_s;
   l2 = cfg->w0_rad_s * cfg->w0_rad_s;
-  err = y_m - st->yhat_m;
+  /* err = y - yhat with yhat = y_ref + off: (y - y_ref) is an exact small difference. */
+  err = (y_m - st->y_ref_m) - st->yhat_off_m;
   vhat = v_flow + st->bhat_m_s;
-  yn = st->yhat_m + cfg->tick_s * (vhat + l1 * err);
+  /* yhat+ = yhat + T (vhat + l1 err), stored relative to the new reference y: */
+  off_n = -err + cfg->tick_s * (vhat + l1 * err);
   bn = st->bhat_m_s + cfg->tick_s * l2 * err;
-  if (!vsv_finite(vhat) || !vsv_finite(yn) || !vsv_finite(bn)) {
+  if (!vsv_finite(vhat) || !vsv_finite(off_n) || !vsv_finite(bn)) {
     return VSV_E_RANGE;
   }
-  st->yhat_m = yn;
+  st->y_ref_m = y_m;
+  st->yhat_off_m = off_n;
   st->bhat_m_s = bn;
   st->vhat_m_s = vhat;
   *vhat_m_s = vhat;

@@ -45,7 +45,8 @@ enum {
   VSV_RC_F_K11, VSV_RC_F_K12, VSV_RC_F_K2, VSV_RC_F_K3, VSV_RC_F_BETA1, VSV_RC_F_BETA2,
   VSV_RC_F_EPS1, VSV_RC_F_EPS2, VSV_RC_F_EPS3, VSV_RC_F_Q11, VSV_RC_F_Q12, VSV_RC_F_Q2,
   VSV_RC_F_Q3, VSV_RC_F_DFF, VSV_RC_F_DF, VSV_RC_F_DQC1, VSV_RC_F_DQC2, VSV_RC_F_DDQ,
-  VSV_RC_F_DQ, VSV_RC_F_DTB, VSV_RC_F_DKM, VSV_RC_F_VERR, VSV_RC_F_LAST
+  VSV_RC_F_DQ, VSV_RC_F_DTB, VSV_RC_F_DKM, VSV_RC_F_VERR, VSV_RC_F_COUPLING, VSV_RC_F_UMAX,
+  VSV_RC_F_WL, VSV_RC_F_WDIST, VSV_RC_F_LAST
 };
 #define VSV_RC_LITERAL_FIELD_OFFSET 100
 
@@ -91,11 +92,19 @@ typedef struct {
   float dTb_max_nm;      /**< |dTb| load torque [N m] >= 0 */
   float dkm_max_nm_v;    /**< |dkm| motor-constant uncertainty [N m/V], < km_nm_v */
   float vel_err_max_m_s; /**< bound on |y' - yhat'| of the estimator [m/s] >= 0 */
+  /* ---- appended ---- */
+  float pump_torque_coupling; /**< c in Ja w' = km u - Bm w - c kq (P1 - P2), 0..1 (plant) */
+  float u_max_v;         /**< drive limit [V] > 0 (anti-windup of the virtual speed) */
+  float load_est_w_rad_s;/**< bandwidth of the lumped-disturbance estimate dhat [rad/s] > 0,
+                              * tick_s < 0.5 (RC only; literal: unused) */
+  float dist_bw_rad_s;   /**< design bandwidth of dFf + dF [rad/s] >= 0: rho_h1 uses
+                              * (dFf + dF) min(1, dist_bw / load_est_w) (RC only) */
 } vsv_rc_config_t;
 
 /** Per-tick diagnostics of the last step. */
 typedef struct {
   float u1_n;        /**< virtual force [N] */
+  float u1_dot_n_s;  /**< its analytic derivative (known part) [N/s] */
   float u2_rad_s;    /**< virtual motor speed [rad/s] */
   float z2_n;        /**< x2 - u1 [N] */
   float z3_rad_s;    /**< x3 - u2 [rad/s] */
@@ -107,6 +116,10 @@ typedef struct {
   float p11, p12, p22;  /**< P1 (symmetric 2x2) from A1^T P1 + P1 A1 = -Q1 */
   float p2, p3;         /**< P2, P3 (scalars) */
   float rhoE3;          /**< dkm / km */
+  float u2_rad_s;       /**< RC: virtual motor speed (integrated, docs/control-law.md) */
+  float dhat_n;         /**< RC: lumped-disturbance estimate dFf + dF [N] */
+  float u_prev_v;       /**< RC: last applied (saturated) voltage [V] */
+  uint32_t started;     /**< RC: 0 until the first step initialised u2 and dhat */
   uint32_t literal;     /**< 1: initialised by vsv_rc_literal_init */
   vsv_rc_diag_t diag;   /**< diagnostics of the last step */
   uint32_t magic;
@@ -127,6 +140,10 @@ float vsv_rc_sin_half_pi(float x);
 int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st);
 int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_law_in_t *in,
                     float *u_v);
+
+/** Tell the RC the voltage actually applied this tick when it differs from its own clipped
+ *  output (vsv_controller calls it with 0 V on a fault tick). */
+void vsv_rc_notify_output(vsv_rc_state_t *st, float u_applied_v);
 
 int32_t vsv_rc_literal_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st);
 int32_t vsv_rc_literal_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st,

@@ -23,7 +23,9 @@
  * lags the true velocity (phase -2 zeta w / w0 at low w), so w0 must be high (see docs).
  *
  * Discretisation: forward Euler at tick_s, evaluated *before* the update, so vhat of tick k
- * uses y_k and omega_k (no added delay). Stable for w0 * tick_s < 0.5 (validated).
+ * uses y_k and omega_k (no added delay). Stable for w0 * tick_s < 0.5 (validated). The
+ * observer position is stored relative to the last measurement (see the state), so the
+ * innovation y - yhat keeps full float precision anywhere on the stroke.
  *
  * Ownership / threads: caller-owned config and state; not thread-safe on one state.
  * Complexity O(1): one division, no loops.
@@ -61,7 +63,10 @@ typedef struct {
 } vsv_vel_est_config_t;
 
 typedef struct {
-  float yhat_m;      /**< observer position [m] */
+  float y_ref_m;     /**< last measured position [m]; the observer position is y_ref + yhat_off */
+  float yhat_off_m;  /**< observer position relative to y_ref_m [m]. Kept as an offset because
+                          the absolute position (~0.15 m) has a float resolution of ~1.5e-8 m,
+                          coarser than a tick's observer increment at rest (v T ~ 1e-9 m). */
   float bhat_m_s;    /**< flow-bias estimate (FLOW) or velocity (DIFF) [m/s] */
   float vhat_m_s;    /**< last velocity estimate [m/s] */
   uint32_t magic;

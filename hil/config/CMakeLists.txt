@@ -1,0 +1,5 @@
+# Host builder: parameter files -> vsv_controller_config_t (C++17).
+add_library(vsv_controller_config src/controller_config.cpp)
+target_include_directories(vsv_controller_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vsv_controller_config PUBLIC vsv_law vsv_param_file PRIVATE vsv_plant)
+vsv_host_flags(vsv_controller_config)
