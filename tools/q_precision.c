@@ -46,7 +46,7 @@ static int32_t rng_i32(void) { return (int32_t)(uint32_t)(rng_next() >> 32); }
 static int32_t rng_i32_logmag(void) {
   uint32_t bits = (uint32_t)(rng_next() >> 59); /* 0..31 */
   int32_t v = rng_i32();
-  if (bits < 31u) v = (int32_t)(v / ((int32_t)1 << (31u - bits)));
+  if (bits < 31u) v = (int32_t)((int64_t)v / ((int64_t)1 << (31u - bits)));
   return v;
 }
 
@@ -113,7 +113,9 @@ static void row_mul(const char *id, uint32_t s, const char *fin, const char *fou
     }
   }
   for (i = 0; i < 1000000u; i++) {
-    double e = err_mul(rng_i32_logmag(), rng_i32_logmag(), s);
+    int32_t a = rng_i32_logmag();
+    int32_t b = rng_i32_logmag();
+    double e = err_mul(a, b, s);
     if (e > worst) worst = e;
     n++;
   }
@@ -126,7 +128,9 @@ static void row_mul_all_shifts(void) {
   uint32_t s, i;
   for (s = 0; s <= 62u; s++) {
     for (i = 0; i < 20000u; i++) {
-      double e = err_mul(rng_i32_logmag(), rng_i32_logmag(), s);
+      int32_t a = rng_i32_logmag();
+    int32_t b = rng_i32_logmag();
+    double e = err_mul(a, b, s);
       if (e > worst) worst = e;
       n++;
     }
@@ -188,7 +192,9 @@ static void row_div(const char *id, uint32_t s, const char *fin, const char *fou
     }
   }
   for (i = 0; i < 500000u; i++) {
-    double e = err_div(rng_i32_logmag(), rng_i32_logmag(), s);
+    int32_t a = rng_i32_logmag();
+    int32_t b = rng_i32_logmag();
+    double e = err_div(a, b, s);
     if (e > worst) worst = e;
     n++;
   }
@@ -277,11 +283,20 @@ static void row_gains(void) {
   long n = 0;
   uint32_t i;
   for (i = 0; i < 300000u; i++) {
-    int64_t m = (int64_t)(rng_next() >> (rng_next() >> 58)) * ((rng_next() & 1u) ? 1 : -1);
+    /* one rng_next() per statement: the order of calls inside an expression is unspecified
+     * in C, and the table must not depend on the compiler's choice */
+    uint64_t r1 = rng_next();
+    uint64_t r2 = rng_next() >> 58;
+    uint64_t r3 = rng_next();
+    int64_t m = (int64_t)(r1 >> r2) * ((r3 & 1u) ? 1 : -1);
     int32_t sh = (int32_t)(rng_next() >> 58); /* 0..63 */
     vsv_q_gain_t g1 = vsv_q_gain_norm(m, sh);
-    vsv_q_gain_t g2 = vsv_q_gain_norm((int64_t)rng_i32_logmag(), (int32_t)(rng_next() >> 59));
-    uint32_t d = (uint32_t)(rng_next() >> (32 + (rng_next() >> 59))) + 1u;
+    int32_t k2 = rng_i32_logmag();
+    int32_t s2 = (int32_t)(rng_next() >> 59);
+    vsv_q_gain_t g2 = vsv_q_gain_norm((int64_t)k2, s2);
+    uint64_t r4 = rng_next();
+    uint64_t r5 = rng_next() >> 59;
+    uint32_t d = (uint32_t)(r4 >> (32u + r5)) + 1u;
     double ref, got, e;
     if (m == 0 || g2.k == 0 || g1.k == 0) continue;
     /* norm: relative error in units of 2^-31 (only when the value is representable) */
@@ -325,7 +340,9 @@ static void row_isqrt(void) {
     } else if (i < 100064u) {
       x = (i == 100000u) ? ~(uint64_t)0 : (((uint64_t)1 << (i - 100000u)) - 1u);
     } else {
-      x = rng_next() >> (rng_next() >> 58);
+      uint64_t r1 = rng_next();
+      uint64_t r2 = rng_next() >> 58;
+      x = r1 >> r2;
     }
     r = vsv_q_isqrt64(x);
     /* exact criterion r^2 <= x < (r+1)^2, in 128-bit-free form */
@@ -387,7 +404,9 @@ static int read_file_rows(const char *path, row_t *rows, int max_rows) {
     if (len == 0 || line[0] == '#') continue;
     if (strncmp(line, "id,", 3) == 0) continue;
     if (n >= max_rows) break;
-    snprintf(rows[n].text, Q_LINE, "%s", line);
+    if (len >= (size_t)Q_LINE) len = (size_t)Q_LINE - 1u; /* longer lines cannot match anyway */
+    memcpy(rows[n].text, line, len);
+    rows[n].text[len] = '\0';
     n++;
   }
   fclose(f);
