@@ -2,6 +2,8 @@
 #   cross_build_<core>     fixture: cmake --preset <core> && cmake --build --preset <core>
 #   cross_budgets          tools/mcu/size_report.py --check: flash <= 16 KiB, RAM <= 1 KiB per
 #                          node image, no heap, vectors at 0x08000000, no undefined symbols
+#   cross_startup          tools/mcu/startup_check.py: reset vector -> vsv_main on the emulated
+#                          core: .data copied, .bss cleared, SP = _estack, FPU enabled (M4F)
 #   cross_replay_<core>    tools/mcu/replay_check.py: bench step on the emulated core ==
 #                          host build of the same sources, bit for bit (law and node paths,
 #                          every law, with NaN/inf/range edge rows)
@@ -12,7 +14,8 @@ set(src ${VSV_SOURCE_DIR})
 set(py ${VSV_VENV_PYTHON})
 
 if(NOT VSV_ARM_GCC_FOR_TESTS)
-  foreach(t cross_budgets cross_replay_cortex-m4f cross_replay_cortex-m0plus)
+  foreach(t cross_budgets cross_startup cross_replay_cortex-m4f cross_replay_cortex-m0plus
+          cross_replay_negative_control)
     add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} -E echo
              "SKIPPED: arm-none-eabi-gcc not found; install gcc-arm-none-eabi and libnewlib-arm-none-eabi (tools/bootstrap.sh)")
     set_tests_properties(${t} PROPERTIES LABELS cross SKIP_REGULAR_EXPRESSION "SKIPPED:")
@@ -58,6 +61,11 @@ add_test(NAME cross_budgets
          COMMAND ${py} ${src}/tools/mcu/size_report.py --check
                  ${src}/build/cortex-m4f ${src}/build/cortex-m0plus)
 set_tests_properties(cross_budgets PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED "cross_cortex-m4f;cross_cortex-m0plus")
+
+add_test(NAME cross_startup
+         COMMAND ${py} ${src}/tools/mcu/startup_check.py ${src}/build/cortex-m4f ${src}/build/cortex-m0plus)
+set_tests_properties(cross_startup PROPERTIES LABELS cross
                      FIXTURES_REQUIRED "cross_cortex-m4f;cross_cortex-m0plus")
 
 # Rows: 300 synthetic + the edge rows on the M4F; 120 on the M0+ (soft-float: ~10x the
