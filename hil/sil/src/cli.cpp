@@ -63,6 +63,11 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
       ->capture_default_str();
   cmd_cmp->add_option("--out", cmp.out_dir, "Output directory (created)")->required();
 
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
+      std::string(argv[1]) != "compare") {
+    err << "vsv-sil: unknown subcommand '" << argv[1] << "' (run or compare)\n";
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
