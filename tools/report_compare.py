@@ -69,6 +69,7 @@ def section(data: dict, out: Path) -> tuple[list[str], list[str]]:
              "", f"Source: `{out}/compare.json`. Error e = y − yd [m] (x11 = m e; ratios do not "
              "depend on m). Integrals over the whole run, trapezoidal rule (docs/sil.md).", ""]
     findings: list[str] = []
+    notes: list[str] = []
     scenarios = sorted({r["scenario"] for r in data["results"]})
     controllers = [c for c in ("rc", "smc", "hti") if any(r["controller"] == c for r in data["results"])]
     for scn in scenarios:
@@ -92,13 +93,19 @@ def section(data: dict, out: Path) -> tuple[list[str], list[str]]:
                 row.append(fnum(ratio, "{:.2f}"))
                 row.append(fnum(paper, "{:.2f}"))
                 if ratio is None:
-                    findings.append(f"{scn}, {m}: no {base.upper()}/RC ratio (a run stopped early).")
+                    msg = f"{scn}: no {base.upper()}/RC ratios (a run did not complete; below)."
+                    if msg not in findings:
+                        findings.append(msg)
                 elif ratio <= 1.0:
                     findings.append(f"{scn}, {m}: RC does **not** beat {base.upper()} "
                                     f"({base.upper()}/RC = {ratio:.2f}; paper {paper:.2f}).")
+                elif paper and (ratio > 2.0 * paper or ratio < 0.5 * paper):
+                    notes.append(f"{scn}, {m}: {base.upper()}/RC = {ratio:.2f}, the paper's "
+                                 f"{paper:.2f}: same ordering, magnitude off by more than 2x.")
             lines.append("| " + " | ".join(row) + " |")
         lines += ["", "| controller | verdict | settling [s] | peak error [mm] | steady error [µm] "
-                  "| max abs u [V] | rms u [V] | chatter [1/s] |", "|---|---|---|---|---|---|---|---|"]
+                  "| max abs u [V] | rms u [V] | chatter [1/s] | du rms [V] |",
+                  "|---|---|---|---|---|---|---|---|---|"]
         for c in controllers:
             r = result(data, c, scn)
             if not r:
@@ -114,12 +121,23 @@ def section(data: dict, out: Path) -> tuple[list[str], list[str]]:
                 f"{fnum(scale(m.get('peak_error_m'), 1e3), '{:.3f}')} | "
                 f"{fnum(scale(m.get('steady_error_m'), 1e6), '{:.2f}')} | "
                 f"{fnum(m.get('max_abs_u_v'), '{:.2f}')} | {fnum(m.get('rms_u_v'), '{:.2f}')} | "
-                f"{fnum(m.get('chatter'), '{:.1f}')} |")
+                f"{fnum(m.get('chatter'), '{:.1f}')} | {fnum(m.get('du_rms_v'), '{:.2f}')} |")
+        # Voltage activity: RC's chatter / jitter against the baselines'.
+        if ok(rc):
+            for base in ("smc", "hti"):
+                b = result(data, base, scn)
+                if not ok(b):
+                    continue
+                for key, what in (("du_rms_v", "per-tick voltage jitter (du rms)"),
+                                  ("chatter", "chatter (large du reversals per second)")):
+                    rv, bv = rc["metrics"].get(key), b["metrics"].get(key)
+                    if rv is not None and bv is not None and rv > bv:
+                        notes.append(f"{scn}: RC's {what} is {rv:.3g}, {base.upper()}'s {bv:.3g}.")
         for fig in (f"fig_{scn}_time.png", f"fig_{scn}_metrics.png"):
             if (out / fig).is_file():
                 lines.append(f"\n![{fig}]({fig})")
         lines.append("")
-    return lines, findings
+    return lines, findings, notes
 
 
 def deviations() -> list[str]:
@@ -165,13 +183,17 @@ def main(argv: list[str]) -> int:
           "`firmware/codec/vsv_eha.dbc` (`vsv-sil compare`). The paper's ratios are the "
           "percentages of its Section 6 text (Figs 6, 7).", ""]
     all_findings: list[str] = []
+    all_notes: list[str] = []
     for d in dirs:
-        lines, findings = section(load(d), d)
+        lines, findings, notes = section(load(d), d)
         md += lines
         all_findings += [f"[{d}] {f}" for f in findings]
+        all_notes += [f"[{d}] {f}" for f in notes]
     md += ["## Where the paper's claim does not hold here", ""]
     md += [f"- {f}" for f in all_findings] if all_findings else \
         ["- Nowhere: RC beats SMC and HTI on all four metrics in both scenarios."]
+    md += ["", "## Other differences from the paper's picture", ""]
+    md += [f"- {f}" for f in all_notes] if all_notes else ["- None found automatically."]
     md += ["", "## Deviations from the paper", "",
            "Collected from the project's design notes (each is explained there):", ""]
     md += deviations()
