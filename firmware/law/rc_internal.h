@@ -10,8 +10,9 @@ extern "C" {
 
 #define VSV_RC_MAGIC 0x52434c31u /* "RCL1" */
 
-/** Field-by-field validation shared by vsv_rc_init and vsv_rc_literal_init. */
-int32_t vsv_rc_check_config(const vsv_rc_config_t *c);
+/** Field-by-field validation shared by vsv_rc_init and vsv_rc_literal_init (literal = 1 skips
+ *  the fields only the engineered law uses: load_est_w_rad_s, dist_bw_rad_s). */
+int32_t vsv_rc_check_config(const vsv_rc_config_t *c, uint32_t literal);
 /** d/dmu of vsv_rc_boundary (0 outside the layer). */
 float vsv_rc_boundary_slope(float mu, float rho, float eps);
 /** Rigid-fluid rod speed per motor speed G(y) = (L1 + L2) kq / (L1 S1 + L2 S2) [m/rad]. */

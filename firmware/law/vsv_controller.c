@@ -194,10 +194,12 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
     u = -cfg->u_max_v;
     status |= VSV_STATUS_SATURATED;
   }
-  if ((cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) &&
-      fabsf(st->rc.diag.mu[0]) <= cfg->rc.eps1 && fabsf(st->rc.diag.mu[1]) <= cfg->rc.eps2 &&
-      fabsf(st->rc.diag.mu[2]) <= cfg->rc.eps3) {
-    status |= VSV_STATUS_BOUNDARY_LAYER;
+  if (cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) {
+    const vsv_rc_config_t *rcc = (cfg->law == VSV_LAW_RC) ? &cfg->rc : &cfg->rc_literal;
+    if (fabsf(st->rc.diag.mu[0]) <= rcc->eps1 && fabsf(st->rc.diag.mu[1]) <= rcc->eps2 &&
+        fabsf(st->rc.diag.mu[2]) <= rcc->eps3) {
+      status |= VSV_STATUS_BOUNDARY_LAYER;
+    }
   }
   out->u_v = u;
   out->status = status;

@@ -39,7 +39,7 @@ void vsv_rc_lyap2(float k11, float k12, float q11, float q12, float *p11, float 
   *p11 = k12 * a + k11 * c;
 }
 
-int32_t vsv_rc_check_config(const vsv_rc_config_t *c) {
+int32_t vsv_rc_check_config(const vsv_rc_config_t *c, uint32_t literal) {
   if (c == NULL) {
     return VSV_E_NULL;
   }
@@ -85,6 +85,9 @@ int32_t vsv_rc_check_config(const vsv_rc_config_t *c) {
   if (!vsv_nonneg(c->vel_err_max_m_s)) return VSV_CFG_ERR(VSV_RC_F_VERR);
   if (!vsv_in_range(c->pump_torque_coupling, 0.0f, 1.0f)) return VSV_CFG_ERR(VSV_RC_F_COUPLING);
   if (!vsv_positive(c->u_max_v)) return VSV_CFG_ERR(VSV_RC_F_UMAX);
+  if (literal != 0u) {
+    return VSV_OK; /* the literal variant has no disturbance estimate */
+  }
   if (!vsv_positive(c->load_est_w_rad_s) || !(c->load_est_w_rad_s * c->tick_s < 0.5f)) {
     return VSV_CFG_ERR(VSV_RC_F_WL);
   }

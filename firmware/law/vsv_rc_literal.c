@@ -10,7 +10,7 @@ int32_t vsv_rc_literal_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
     return VSV_E_NULL;
   }
   st->magic = 0u;
-  rc = vsv_rc_check_config(cfg);
+  rc = vsv_rc_check_config(cfg, 1u);
   if (rc != VSV_OK) {
     return rc;
   }

@@ -11,9 +11,16 @@ int main(int argc, char** argv) {
   const double duration = argc > 2 ? std::atof(argv[2]) : 1.0;
   const std::string trace = argc > 3 ? argv[3] : "";
   std::vector<std::string> ov;
-  for (int i = 4; i < argc; ++i) ov.push_back(argv[i]);
-  std::printf("scenario %s, plant identified, tick 1 ms, 5 mm step at 0.1 s, %.2f s\n",
-              scenario.c_str(), duration);
+  double tick = 1e-3;
+  std::string plant = "identified";
+  for (int i = 4; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("tick=", 0) == 0) tick = std::atof(a.c_str() + 5);
+    else if (a.rfind("plant=", 0) == 0) plant = a.substr(6);
+    else ov.push_back(a);
+  }
+  std::printf("scenario %s, plant %s, tick %.2f ms, 5 mm step at 0.1 s, %.2f s\n",
+              scenario.c_str(), plant.c_str(), tick * 1e3, duration);
   std::printf("%-11s %-5s %10s %10s %10s %10s %8s %9s %9s %8s %8s %8s %6s %s\n", "law", "vel",
               "ISE m2s", "ITSE m2s2", "IAE ms", "ITAE ms2", "settle", "steady_um", "peak_um",
               "max|u|", "chat/s", "tv V/s", "sat", "plant");
@@ -25,6 +32,8 @@ int main(int argc, char** argv) {
       s.duration_s = duration;
       s.ideal_velocity = ideal != 0;
       s.controller_overrides = ov;
+      s.tick_s = tick;
+      s.plant = plant;
       try {
         auto r = vsv::fwtest::run_loop(s);
         std::printf("%-11s %-5s %10.3e %10.3e %10.3e %10.3e %8.3f %9.2f %9.1f %8.1f %8.1f %8.2f %6u %s\n",

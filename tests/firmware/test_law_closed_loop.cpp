@@ -85,6 +85,31 @@ TEST(ClosedLoop, RcAtOtherTicks) {
   }
 }
 
+TEST(ClosedLoop, RcAtTheTickLimits) {
+  // 0.1 ms with the default gains; 10 ms (the paper's step) needs the scaled set tick10ms.
+  struct Case { double tick; const char* file; double peak_max_m; };
+  for (const Case c : {Case{1e-4, "default", 20e-6}, Case{1e-2, "tick10ms", 400e-6}}) {
+    LoopSpec s;
+    s.law = "rc";
+    s.tick_s = c.tick;
+    s.controller = c.file;
+    s.duration_s = 1.5;
+    const auto r = run_loop(s);
+    print(c.file, r);
+    ASSERT_TRUE(r.plant_ok) << r.plant_message;
+    EXPECT_GE(r.settling_s, 0.0) << c.file;
+    EXPECT_LE(r.settling_s, 0.3) << c.file;
+    EXPECT_LE(r.steady_error_m, 20e-6) << c.file;
+    EXPECT_LT(r.peak_error_m, c.peak_max_m) << c.file;
+    EXPECT_EQ(r.saturated_ticks, 0u) << c.file;
+  }
+  // and the default (1 ms) gains are rejected or fail at 10 ms rather than silently used:
+  LoopSpec bad;
+  bad.law = "rc";
+  bad.tick_s = 1e-2;
+  EXPECT_ANY_THROW(run_loop(bad));  // rc.load_est_w_rad_s * tick >= 0.5
+}
+
 TEST(ClosedLoop, BaselinesAreStableButSlowerWithoutIntegralAction) {
   for (const char* law : {"smc", "hti"}) {
     LoopSpec s;
