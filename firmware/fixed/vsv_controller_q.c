@@ -88,6 +88,7 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
     out_safe(out, status);
     out->ydot_est = st->est.vhat;
     st->u_prev = 0;
+    vsv_rc_q_notify_output(&st->rc, 0);
     return VSV_OK;
   }
   /* 2. velocity estimate */
@@ -95,6 +96,7 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   if (rc != VSV_OK) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev = 0;
+    vsv_rc_q_notify_output(&st->rc, 0);
     return VSV_OK;
   }
   out->ydot_est = vhat;
@@ -114,6 +116,7 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   if (rc != VSV_OK) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev = 0;
+    vsv_rc_q_notify_output(&st->rc, 0);
     return VSV_OK;
   }
   /* 5. saturation */
@@ -131,5 +134,6 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   out->u = u;
   out->status = status;
   st->u_prev = u;
+  if (cfg->law == (uint32_t)VSV_LAW_RC) vsv_rc_q_notify_output(&st->rc, u);
   return VSV_OK;
 }

@@ -271,9 +271,93 @@ void vsv_ref_sample_q_to_float(const vsv_ref_q_sample_t *q, vsv_ref_sample_t *f)
   f->yd_dddot_m_s3 = vsv_q_to_float(q->yd_dddot, VSV_QF_J_M_S3);
 }
 
-/* RC: PRELIMINARY until the float RC body lands. */
+/* RC: every constant of vsv_rc_step() as a gain. The float config is validated by the float
+ * law's own vsv_rc_init (same rules, including the loop-2 gain bound); the Lyapunov weights
+ * come from the float law's vsv_rc_lyap2, so the fixed law uses the float law's numbers. The
+ * derived bounds rho1, rho2 and the disturbance fraction repeat vsv_rc.c's formulas (they live
+ * in firmware/law's internal header, which another module must not include). */
 int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *q) {
+  vsv_rc_state_t tmp;
+  float p11, p12, p22, p2, p3, rhoE3, frac, rho1, rho2, a, b, den0, g0, r, s_bar, ksl, b3, c_kq_s;
+  int32_t rc;
+  const int32_t Y = VSV_QF_Y_M, V = VSV_QF_V_M_S, A = VSV_QF_A_M_S2, J = VSV_QF_J_M_S3;
+  const int32_t F = VSV_QF_FORCE_N, FD = VSV_QF_FDOT_N_S, W = VSV_QF_OMEGA_RAD_S;
+  const int32_t WD = VSV_QF_WDOT, U = VSV_QF_VOLT_V, Z11 = VSV_QF_Z11, Z12 = VSV_QF_Z12;
+  const int32_t SG = VSV_QF_SIGMA, RV = VSV_QF_RECIP_V;
   if (f == NULL || q == NULL) return VSV_E_NULL;
-  q->eps[0] = q->eps[1] = q->eps[2] = 0;
+  rc = vsv_rc_init(f, &tmp);
+  if (rc != VSV_OK) return rc;
+  vsv_rc_lyap2(f->k11, f->k12, f->q11, f->q12, &p11, &p12, &p22);
+  (void)p11;
+  p2 = f->q2 / (2.0f * f->k2);
+  p3 = f->q3 / (2.0f * f->k3);
+  rhoE3 = f->dkm_max_nm_v / f->km_nm_v;
+  frac = f->dist_bw_rad_s / f->load_est_w_rad_s;
+  if (!(frac < 1.0f)) frac = 1.0f;
+  rho1 = (f->dFf_max_n + f->dF_max_n) * frac +
+         (f->Bp_ns_m + fabsf(f->load_c_ns_m) + f->k12 * f->mass_kg) * f->vel_err_max_m_s;
+  rho2 = (f->dFf_max_n + f->dF_max_n) * frac + f->Bp_ns_m * f->vel_err_max_m_s;
+  s_bar = 0.5f * (f->S1_m2 + f->S2_m2);
+  b3 = f->km_nm_v / f->Ja_kgm2;
+  /* flow gain G(y) = g0 / (1 + r y) (see vsv_vel_est_q.h) */
+  a = f->V0_m3 / f->S1_m2;
+  b = f->V0_m3 / f->S2_m2 + f->stroke_m;
+  den0 = f->S1_m2 * b + f->S2_m2 * a;
+  q->equal_areas = (f->S1_m2 == f->S2_m2) ? 1u : 0u;
+  g0 = q->equal_areas ? f->kq_m3_rad / f->S1_m2 : f->kq_m3_rad * (a + b) / den0;
+  r = q->equal_areas ? 0.0f : (f->S2_m2 - f->S1_m2) / den0;
+  TRY_GAIN(g0, WD, A, &q->g_acc, VSV_RC_F_KQ);
+  TRY_GAIN(1.0f / (f->mass_kg * g0), F, WD, &q->g_inv_mg, VSV_RC_F_KQ);
+  TRY_GAIN(r, Y, 28, &q->g_r, VSV_RC_F_S2);
+  TRY_SIG(f->stroke_m, Y, &q->stroke, VSV_RC_F_STROKE);
+  TRY_SIG(f->load_f0_n, F, &q->f0, VSV_RC_F_LOAD_F0);
+  TRY_SIG(f->load_y0_m, Y, &q->load_y0, VSV_RC_F_LOAD_Y0);
+  TRY_GAIN(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
+  TRY_GAIN(f->load_c_ns_m, V, F, &q->g_load_c, VSV_RC_F_LOAD_C);
+  c_kq_s = f->pump_torque_coupling * f->kq_m3_rad / s_bar;
+  TRY_GAIN(f->km_nm_v / f->Ja_kgm2, U, WD, &q->g_wdot_u, VSV_RC_F_KM);
+  TRY_GAIN(f->Bm_nms_rad / f->Ja_kgm2, W, WD, &q->g_wdot_w, VSV_RC_F_BM);
+  TRY_GAIN(c_kq_s / f->Ja_kgm2, F, WD, &q->g_wdot_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
+  TRY_GAIN(f->Bp_ns_m, V, F, &q->g_bp_v, VSV_RC_F_BP);
+  TRY_GAIN(f->mass_kg, Y, Z11, &q->m_y, VSV_RC_F_MASS);
+  TRY_GAIN(f->mass_kg, V, Z12, &q->m_v, VSV_RC_F_MASS);
+  /* loop 1 */
+  TRY_GAIN(2.0f * p12 * rho1 / f->eps1, Z11, SG, &q->g_s1_x11, VSV_RC_F_EPS1);
+  TRY_GAIN(2.0f * p22 * rho1 / f->eps1, Z12, SG, &q->g_s1_x12, VSV_RC_F_EPS1);
+  TRY_SIG(rho1, F, &q->rho1, VSV_RC_F_EPS1);
+  TRY_GAIN(-2.0f * f->beta1 * p12, Z11, F, &q->g_u21_x11, VSV_RC_F_BETA1);
+  TRY_GAIN(-2.0f * f->beta1 * p22, Z12, F, &q->g_u21_x12, VSV_RC_F_BETA1);
+  TRY_GAIN(f->k11, Z11, F, &q->g_k11_x11, VSV_RC_F_K11);
+  TRY_GAIN(f->k12, Z12, F, &q->g_k12_x12, VSV_RC_F_K12);
+  /* u1' */
+  ksl = rho1 * rho1 * (0.5f * 3.14159265358979f / f->eps1);
+  TRY_GAIN(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
+  TRY_GAIN(f->Bp_ns_m + f->load_c_ns_m, A, FD, &q->g_bpc_acc, VSV_RC_F_LOAD_C);
+  TRY_GAIN(f->load_k_n_m, V, FD, &q->g_k_v, VSV_RC_F_LOAD_K);
+  TRY_GAIN(f->k11, Z12, FD, &q->g_k11_x12, VSV_RC_F_K11);
+  TRY_GAIN(f->k12 * f->mass_kg, A, FD, &q->g_k12m_edd, VSV_RC_F_K12);
+  TRY_GAIN(2.0f * f->beta1 * p12, Z12, FD, &q->g_b1_x12, VSV_RC_F_BETA1);
+  TRY_GAIN(2.0f * f->beta1 * p22 * f->mass_kg, A, FD, &q->g_b1_edd, VSV_RC_F_BETA1);
+  TRY_GAIN(2.0f * p12 * ksl, Z12, FD, &q->g_sl_x12, VSV_RC_F_EPS1);
+  TRY_GAIN(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
+  TRY_GAIN(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
+  /* loop 2 */
+  TRY_GAIN(2.0f * p2 * rho2 / f->eps2, F, SG, &q->g_s2_z2, VSV_RC_F_EPS2);
+  TRY_SIG(rho2, F, &q->rho2, VSV_RC_F_EPS2);
+  TRY_GAIN(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
+  /* loop 3 */
+  TRY_GAIN(f->Bm_nms_rad / f->km_nm_v, W, U, &q->g_uk_w, VSV_RC_F_BM);
+  TRY_GAIN((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U, &q->g_uk_u2d,
+           VSV_RC_F_JA);
+  TRY_GAIN(c_kq_s / f->km_nm_v, F, U, &q->g_uk_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U, &q->g_uk_z3, VSV_RC_F_K3);
+  TRY_SIG(f->dTb_max_nm / f->km_nm_v / (1.0f - rhoE3), U, &q->rho3_0, VSV_RC_F_DTB);
+  TRY_GAIN(rhoE3 / (1.0f - rhoE3), U, U, &q->g_rho3_u, VSV_RC_F_DKM);
+  TRY_GAIN(b3 * 2.0f * p3 / f->eps3, W, RV, &q->g_t3_z3, VSV_RC_F_EPS3);
+  TRY_SIG(f->u_max_v, U, &q->u_max, VSV_RC_F_UMAX);
+  TRY_GAIN(b3, U, WD, &q->g_b3_du, VSV_RC_F_KM);
+  TRY_GAIN(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);
+  TRY_GAIN(f->tick_s * f->load_est_w_rad_s, F, F, &q->g_twl, VSV_RC_F_WL);
   return VSV_OK;
 }

@@ -1,23 +1,202 @@
-/* PRELIMINARY stub until the float RC body lands. */
+/* Fixed-point engineered RC: see vsv_rc_q.h (twin of firmware/law/vsv_rc.c, vsv_rc_step). */
 #include "vsv/vsv_rc_q.h"
 
 #include <stddef.h>
 
+#include "vsv/vsv_q_scaling.h"
+#include "vsv/vsv_rc.h" /* config field numbers only */
+
+#define VSV_RC_Q_MAGIC 0x52435151u /* "RCQQ" */
+#define CFG_ERR(f) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(f))
+#define SIGMA_ONE ((int32_t)1 << VSV_QF_SIGMA) /* sigma = 1: |mu| = eps */
+#define Q28_ONE ((int32_t)1 << 28)
+
+static int gain_ok(vsv_q_gain_t g) { return (g.shift <= 62u) ? 1 : 0; }
+static int gain_pos(vsv_q_gain_t g) { return (g.k > 0 && g.shift <= 62u) ? 1 : 0; }
+static int32_t ap(vsv_q_gain_t g, int32_t x) { return vsv_q_gain_apply(g, x); }
+static int32_t add3(int32_t a, int32_t b, int32_t c) { return vsv_q_add(vsv_q_add(a, b), c); }
+
 int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
+  vsv_rc_q_diag_t z = {0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}};
   if (cfg == NULL || st == NULL) return VSV_E_NULL;
-  st->mu[0] = st->mu[1] = st->mu[2] = 0;
-  st->magic = 1u;
+  st->magic = 0u;
+  if (!gain_pos(cfg->g_acc) || !gain_pos(cfg->g_inv_mg) || cfg->equal_areas > 1u ||
+      !gain_ok(cfg->g_r)) {
+    return CFG_ERR(VSV_RC_F_KQ);
+  }
+  if (cfg->stroke <= 0) return CFG_ERR(VSV_RC_F_STROKE);
+  if (!gain_ok(cfg->g_load_k)) return CFG_ERR(VSV_RC_F_LOAD_K);
+  if (!gain_ok(cfg->g_load_c) || !gain_ok(cfg->g_k_v) || !gain_ok(cfg->g_bpc_acc)) {
+    return CFG_ERR(VSV_RC_F_LOAD_C);
+  }
+  if (!gain_pos(cfg->g_wdot_u) || !gain_pos(cfg->g_b3_du)) return CFG_ERR(VSV_RC_F_KM);
+  if (!gain_ok(cfg->g_wdot_w) || !gain_ok(cfg->g_uk_w)) return CFG_ERR(VSV_RC_F_BM);
+  if (!gain_ok(cfg->g_wdot_x2) || !gain_ok(cfg->g_uk_x2)) return CFG_ERR(VSV_RC_F_COUPLING);
+  if (!gain_pos(cfg->g_m_acc) || !gain_pos(cfg->m_y) || !gain_pos(cfg->m_v) ||
+      !gain_pos(cfg->g_jerk)) {
+    return CFG_ERR(VSV_RC_F_MASS);
+  }
+  if (!gain_ok(cfg->g_bp_v)) return CFG_ERR(VSV_RC_F_BP);
+  if (!gain_pos(cfg->g_k11_x11) || !gain_pos(cfg->g_k11_x12)) return CFG_ERR(VSV_RC_F_K11);
+  if (!gain_pos(cfg->g_k12_x12) || !gain_pos(cfg->g_k12m_edd)) return CFG_ERR(VSV_RC_F_K12);
+  if (!gain_ok(cfg->g_s1_x11) || !gain_ok(cfg->g_s1_x12) || !gain_ok(cfg->g_sl_x12) ||
+      !gain_ok(cfg->g_sl_edd) || cfg->rho1 < 0) {
+    return CFG_ERR(VSV_RC_F_EPS1);
+  }
+  if (cfg->g_u21_x11.k >= 0 || !gain_ok(cfg->g_u21_x11) || !gain_pos(cfg->g_b1_x12) ||
+      !gain_ok(cfg->g_u21_x12) || !gain_ok(cfg->g_b1_edd)) {
+    return CFG_ERR(VSV_RC_F_BETA1);
+  }
+  if (!gain_ok(cfg->g_s2_z2) || cfg->rho2 < 0) return CFG_ERR(VSV_RC_F_EPS2);
+  if (!gain_ok(cfg->g_u22_z2) || cfg->g_u22_z2.k > 0) return CFG_ERR(VSV_RC_F_BETA2);
+  if (!gain_pos(cfg->g_uk_u2d) || !gain_ok(cfg->g_uk_z3)) return CFG_ERR(VSV_RC_F_K3);
+  if (cfg->rho3_0 < 0 || !gain_ok(cfg->g_rho3_u) || cfg->g_rho3_u.k < 0) {
+    return CFG_ERR(VSV_RC_F_DKM);
+  }
+  if (!gain_ok(cfg->g_t3_z3)) return CFG_ERR(VSV_RC_F_EPS3);
+  if (cfg->u_max <= 0) return CFG_ERR(VSV_RC_F_UMAX);
+  if (!gain_pos(cfg->g_t_u2d) || !gain_pos(cfg->g_half_t_u1d)) return CFG_ERR(VSV_RC_F_TICK);
+  if (!gain_pos(cfg->g_twl)) return CFG_ERR(VSV_RC_F_WL);
+  st->u2 = 0;
+  st->dhat = 0;
+  st->u_prev = 0;
+  st->started = 0u;
+  st->diag = z;
+  st->magic = VSV_RC_Q_MAGIC;
   return VSV_OK;
 }
 
+/* B(sigma) rho: -rho sign(sigma) outside the layer, -rho sin(pi sigma / 2) inside; *cos_out
+ * = cos(pi sigma / 2) inside (Q31), 0 outside (for the layer's slope in u1'). */
+static int32_t boundary(int32_t sigma, int32_t rho, int32_t *cos_out) {
+  int64_t c;
+  if (sigma > SIGMA_ONE) {
+    if (cos_out != NULL) *cos_out = 0;
+    return vsv_q_neg(rho);
+  }
+  if (sigma < -SIGMA_ONE) {
+    if (cos_out != NULL) *cos_out = 0;
+    return rho;
+  }
+  if (cos_out != NULL) {
+    /* cos(pi s/2) = sin(pi/2 (1 - |s|)), 1 - |s| in Q31 (clipped below 1) */
+    c = ((int64_t)1 << 31) - (int64_t)vsv_q_abs(sigma) * ((int64_t)1 << (31 - VSV_QF_SIGMA));
+    *cos_out = vsv_q_sin_hpi(vsv_q_sat64(c));
+  }
+  return vsv_q_neg(vsv_q31_mul(rho, vsv_q_sin_hpi(vsv_q_shl(sigma, 31u - VSV_QF_SIGMA))));
+}
+
+static int32_t is_sat(int32_t x) { return (x == INT32_MAX || x == INT32_MIN) ? 1 : 0; }
+
 int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
-                      const vsv_law_in_q_t *in, int32_t *u) {
-  if (cfg == NULL || st == NULL || in == NULL || u == NULL) return VSV_E_NULL;
-  *u = 0;
+                      const vsv_law_in_q_t *in, int32_t *u_out) {
+  int32_t den, ff, wdot, a_model, d_meas, dhat;
+  int32_t x11, x12, s1, u11, u21, u1, mm, aa, edd, cos1, t_b, t_s, a_dot, u1_dot;
+  int32_t z2, s2, u12, u22, f2, u2_dot, z3, u_known, rho3, t3, s3, u13, u, u_sat, u2n, dhn;
+  if (cfg == NULL || st == NULL || in == NULL || u_out == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_RC_Q_MAGIC) return VSV_E_STATE;
+
+  /* 1 + r y (Q3.28) for unequal areas: G(y) = g0 / (1 + r y) */
+  den = Q28_ONE;
+  if (cfg->equal_areas == 0u) {
+    den = vsv_q_add(Q28_ONE, ap(cfg->g_r, vsv_q_clamp(in->y, 0, cfg->stroke)));
+    if (den <= 0) return VSV_E_RANGE;
+  }
+  ff = add3(cfg->f0, ap(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), ap(cfg->g_load_c, in->ydot));
+
+  /* modelled rod acceleration (rigid fluid: y'' = G w') from the last applied voltage */
+  wdot = vsv_q_sub(vsv_q_sub(ap(cfg->g_wdot_u, st->u_prev), ap(cfg->g_wdot_w, in->omega)),
+                   ap(cfg->g_wdot_x2, in->force));
+  a_model = 0;
+  if (st->started != 0u) {
+    a_model = ap(cfg->g_acc, wdot);
+    if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
+  }
+  d_meas = vsv_q_sub(vsv_q_sub(vsv_q_sub(in->force, ap(cfg->g_m_acc, a_model)),
+                               ap(cfg->g_bp_v, in->ydot)),
+                     ff);
+  if (st->started == 0u) {
+    st->u2 = in->omega;
+    st->dhat = d_meas;
+    st->started = 1u;
+  }
+  dhat = st->dhat;
+
+  /* ---- loop 1: virtual force u1 [N] ---- */
+  x11 = ap(cfg->m_y, vsv_q_sub(in->y, in->ref.yd));
+  x12 = ap(cfg->m_v, vsv_q_sub(in->ydot, in->ref.yd_dot));
+  s1 = vsv_q_add(ap(cfg->g_s1_x11, x11), ap(cfg->g_s1_x12, x12));
+  u11 = boundary(s1, cfg->rho1, &cos1);
+  u21 = vsv_q_add(ap(cfg->g_u21_x11, x11), ap(cfg->g_u21_x12, x12));
+  /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
+   * part: feedforward m yd'' plus loop-1 feedback). In integers (M + A) - M == A exactly, so
+   * loop 2 uses A itself (the float law forms u1 - M). */
+  mm = add3(ap(cfg->g_bp_v, in->ydot), ff, dhat);
+  aa = vsv_q_sub(ap(cfg->g_m_acc, in->ref.yd_ddot), ap(cfg->g_k11_x11, x11));
+  aa = add3(aa, vsv_q_neg(ap(cfg->g_k12_x12, x12)), vsv_q_add(u11, u21));
+  u1 = vsv_q_add(mm, aa);
+
+  /* analytic u1' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
+  edd = vsv_q_sub(a_model, in->ref.yd_ddot);
+  t_b = vsv_q_add(ap(cfg->g_b1_x12, x12), ap(cfg->g_b1_edd, edd));    /* beta1 phi1' */
+  t_s = vsv_q31_mul(vsv_q_add(ap(cfg->g_sl_x12, x12), ap(cfg->g_sl_edd, edd)), cos1);
+  a_dot = vsv_q_sub(ap(cfg->g_jerk, in->ref.yd_dddot), ap(cfg->g_k11_x12, x12));
+  a_dot = add3(a_dot, vsv_q_neg(ap(cfg->g_k12m_edd, edd)), vsv_q_neg(vsv_q_add(t_s, t_b)));
+  u1_dot = add3(ap(cfg->g_bpc_acc, a_model), ap(cfg->g_k_v, in->ydot), a_dot);
+
+  /* ---- loop 2: force error -> rod-force target f2 -> virtual speed rate u2' ---- */
+  z2 = vsv_q_sub(in->force, u1);
+  s2 = ap(cfg->g_s2_z2, z2);
+  u12 = boundary(s2, cfg->rho2, NULL);
+  u22 = ap(cfg->g_u22_z2, z2);
+  /* f2 = A + (T/2) A' + u12 + u22 (midpoint rule of the float law) */
+  f2 = add3(aa, ap(cfg->g_half_t_u1d, a_dot), vsv_q_add(u12, u22));
+  u2_dot = ap(cfg->g_inv_mg, f2);
+  if (cfg->equal_areas == 0u) u2_dot = vsv_q_mul(u2_dot, den, 28u);
+
+  /* ---- loop 3: motor speed error -> voltage ---- */
+  z3 = vsv_q_sub(in->omega, st->u2);
+  u_known = add3(ap(cfg->g_uk_w, in->omega), ap(cfg->g_uk_u2d, u2_dot), ap(cfg->g_uk_x2, in->force));
+  u_known = vsv_q_sub(u_known, ap(cfg->g_uk_z3, z3));
+  rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
+  t3 = ap(cfg->g_t3_z3, z3);
+  s3 = vsv_q_mul(t3, rho3, (uint32_t)(23 + VSV_QF_VOLT_V - VSV_QF_SIGMA));
+  u13 = boundary(s3, rho3, NULL);
+  u = vsv_q_add(u_known, u13);
+  if (is_sat(u)) return VSV_E_RANGE;
+
+  /* anti-windup integration of u2, disturbance estimate */
+  u_sat = vsv_q_clamp(u, -cfg->u_max, cfg->u_max);
+  u2n = vsv_q_add(st->u2, ap(cfg->g_t_u2d, vsv_q_sub(u2_dot, ap(cfg->g_b3_du, vsv_q_sub(u, u_sat)))));
+  dhn = vsv_q_add(st->dhat, ap(cfg->g_twl, vsv_q_sub(d_meas, dhat)));
+  if (is_sat(u2n) || is_sat(dhn)) return VSV_E_RANGE;
+  st->u2 = u2n;
+  st->dhat = dhn;
+  st->u_prev = u_sat;
+
+  st->diag.u1 = u1;
+  st->diag.u1_dot = u1_dot;
+  st->diag.u2 = st->u2;
+  st->diag.z2 = z2;
+  st->diag.z3 = z3;
+  st->diag.sigma[0] = s1;
+  st->diag.sigma[1] = s2;
+  st->diag.sigma[2] = s3;
+  st->diag.rho[0] = cfg->rho1;
+  st->diag.rho[1] = cfg->rho2;
+  st->diag.rho[2] = rho3;
+  *u_out = u;
   return VSV_OK;
+}
+
+void vsv_rc_q_notify_output(vsv_rc_q_state_t *st, int32_t u_applied) {
+  if (st != NULL) st->u_prev = u_applied;
 }
 
 int vsv_rc_q_in_boundary_layer(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st) {
-  return (vsv_q_abs(st->mu[0]) <= cfg->eps[0] && vsv_q_abs(st->mu[1]) <= cfg->eps[1] &&
-          vsv_q_abs(st->mu[2]) <= cfg->eps[2]) ? 1 : 0;
+  (void)cfg;
+  return (vsv_q_abs(st->diag.sigma[0]) <= SIGMA_ONE && vsv_q_abs(st->diag.sigma[1]) <= SIGMA_ONE &&
+          vsv_q_abs(st->diag.sigma[2]) <= SIGMA_ONE)
+             ? 1
+             : 0;
 }

@@ -34,7 +34,7 @@ add_custom_target(vsv_fixed_objects ALL DEPENDS vsv_law_q vsv_fixed_float_canary
 # --- unit tests of the primitives and the laws (GoogleTest).
 set(_fixed_srcs test_q_primitives.cpp)
 set(_fixed_libs vsv_law_q)
-foreach(src test_laws_q.cpp test_rc_q.cpp test_controller_q.cpp)
+foreach(src test_laws_q.cpp)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     list(APPEND _fixed_srcs ${src})
   endif()
@@ -48,7 +48,8 @@ vsv_host_flags(vsv_fixed_tests)
 # --- closed loop, identified plant: fixed vs float RC (needs the plant and the config builder).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_q.cpp" AND TARGET vsv_controller_config
    AND TARGET vsv_law_q_convert)
-  vsv_add_gtest(vsv_fixed_closed_loop LABEL firmware SOURCES test_closed_loop_q.cpp
+  vsv_add_gtest(vsv_fixed_closed_loop LABEL firmware
+                SOURCES test_closed_loop_q.cpp test_controller_q.cpp
                 LIBS vsv_law_q_convert vsv_controller_config vsv_sil vsv_plant)
   vsv_host_flags(vsv_fixed_closed_loop)
 endif()

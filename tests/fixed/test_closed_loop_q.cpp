@@ -185,6 +185,8 @@ void compare(const std::string& law, const std::string& scenario, double tol) {
 
 constexpr double kTol = 0.02;  // issue 4: within 2 %
 
+TEST(FixedClosedLoop, RcScenario1) { compare("rc", "scenario1", kTol); }
+TEST(FixedClosedLoop, RcScenario2) { compare("rc", "scenario2", kTol); }
 TEST(FixedClosedLoop, HtiScenario1) { compare("hti", "scenario1", kTol); }
 TEST(FixedClosedLoop, HtiScenario2) { compare("hti", "scenario2", kTol); }
 TEST(FixedClosedLoop, SmcScenario1) { compare("smc", "scenario1", kTol); }

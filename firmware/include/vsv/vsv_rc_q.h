@@ -1,7 +1,45 @@
 /**
  * @file vsv_rc_q.h
- * @brief Fixed-point RC law (twin of vsv_rc.h). PRELIMINARY: the float RC body is not yet
- *        committed; this header fixes only the interface shape.
+ * @brief Fixed-point engineered RC law: the integer twin of vsv_rc_step() (vsv_rc.h,
+ *        firmware/law/vsv_rc.c, docs/control-law.md "RC as built"): the same three loops, the
+ *        same equations, the same sine boundary layer (eq. 40), the same analytic u1', the
+ *        same integrated virtual speed with anti-windup and the same disturbance estimate.
+ *        The paper-literal variant has no fixed-point twin.
+ *
+ * Equations (float names; every constant product is one configuration gain):
+ *   wdot = (km u_prev - Bm w - c kq x2 / S)/Ja,  a = G(y) wdot (0 on the first tick)
+ *   d_meas = x2 - m a - Bp v - ff,  ff = f0 + k (y - y0) + c_l v
+ *   x11 = m (y - yd),  x12 = m (v - yd')
+ *   sigma1 = mu1/eps1 = (2 rho1/eps1)(p12 x11 + p22 x12)
+ *   u1  = M + A,  M = Bp v + ff + dhat,
+ *         A = m yd'' - k11 x11 - k12 x12 + B(sigma1) rho1 - beta1 phi1
+ *   A'  = m yd''' - k11 x12 - k12 m edd
+ *         - (rho1^2 pi/(2 eps1) cos(pi sigma1/2) [inside] + beta1) 2 (p12 x12 + p22 m edd)
+ *   u1' = (Bp + c_l) a + k v + A'   (diagnostic)
+ *   z2 = x2 - u1,  sigma2 = 2 p2 rho2 z2 / eps2
+ *   f2 = A + T/2 A' + B(sigma2) rho2 - 2 beta2 p2 z2,  u2' = f2/(m G(y))
+ *        (the float law writes u1 - M for A; in integers the two are equal, A is used)
+ *   z3 = w - u2,  u_known = (Bm (w + T/2 u2') + c kq x2/S + Ja (u2' - k3 z3))/km
+ *   rho3 = (dTb/km + rhoE3 |u_known|)/(1 - rhoE3),  sigma3 = (km/Ja) 2 p3 z3 rho3 / eps3
+ *   u = u_known + B(sigma3) rho3;  u2 += T (u2' - (km/Ja)(u - clip(u)));
+ *   dhat += T wL (d_meas - dhat);  u_prev = the applied voltage (vsv_rc_q_notify_output)
+ *   B(s) = -sign(s) for |s| > 1, -sin(pi s / 2) for |s| <= 1 (vsv_q_sin_hpi).
+ *
+ * Scaling (vsv_q_scaling.h): y Q0.31 m; v, yd' Q4.27 m/s; yd'' and a, edd Q8.23 m/s^2;
+ * yd''' Q14.17 m/s^3; forces (x2, ff, d_meas, dhat, u1, u11, u21, z2, f2, rho1, rho2)
+ * Q19.12 N; u1' Q23.8 N/s; w, u2, z3 Q12.19 rad/s; wdot, u2', (km/Ja)(u - clip) Q15.16
+ * rad/s^2; voltages (u_prev, u_known, rho3, u13, u) Q14.17 V; x11 Q4.27 kg m; x12 Q6.25 kg m/s;
+ * sigma_i Q3.28 (the layer test |mu_i| <= eps_i is |sigma_i| <= 1 exactly in that format);
+ * sigma3's factor t3 = (km/Ja) 2 p3 z3 / eps3 Q8.23 [1/V].
+ * Overflow: every sum saturating, every product one rounding vsv_q_mul (<= 0.5 LSB), gains
+ * with configuration-time shifts (their mantissas are the float products' exact 24 bits).
+ * A saturated output (|u| at the Q14.17 limit) or a saturated internal state (u2, dhat at the
+ * edge of their formats) returns VSV_E_RANGE, the twin of the float law's non-finite check:
+ * vsv_controller_q turns it into VSV_STATUS_FAULT_INTERNAL and 0 V.
+ *
+ * Cost per tick (RC law only): ~45 rounding 32x32->64 multiplies (each a __aeabi_lmul call and a
+ * variable 64-bit shift on Cortex-M0+), 2 sines (7 multiplies each), no division for equal
+ * areas (two with S1 != S2). State: 4 words. Ownership/threads: as vsv_rc.h.
  */
 #ifndef VSV_RC_Q_H
 #define VSV_RC_Q_H
@@ -15,18 +53,100 @@
 extern "C" {
 #endif
 
+/** Integer configuration, built on the host by vsv_rc_q_config_from_float() (vsv_q_convert.h)
+ *  from vsv_rc_config_t. Names: g_<what>_<from>_<to> is a gain from one signal to another. */
 typedef struct {
-  int32_t eps[3];
+  /* flow gain G(y) = g0 / (1 + r y) (r = 0 for S1 == S2) */
+  uint32_t equal_areas;       /**< 1: r = 0, no division */
+  vsv_q_gain_t g_acc;         /**< g0: wdot Q16 -> a Q23 */
+  vsv_q_gain_t g_inv_mg;      /**< 1/(m g0): f2 Q12 -> u2' Q16 */
+  vsv_q_gain_t g_r;           /**< r: y Q31 -> Q28 (1 + r y in Q3.28) */
+  int32_t stroke;             /**< l, Q0.31 m (y clamp of G) */
+  /* load model ff = f0 + k (y - y0) + c v */
+  int32_t f0;                 /**< Q19.12 N */
+  int32_t load_y0;            /**< Q0.31 m */
+  vsv_q_gain_t g_load_k;      /**< k: Q31 m -> Q12 N */
+  vsv_q_gain_t g_load_c;      /**< c: Q27 m/s -> Q12 N */
+  /* motor model */
+  vsv_q_gain_t g_wdot_u;      /**< km/Ja: u Q17 -> wdot Q16 */
+  vsv_q_gain_t g_wdot_w;      /**< Bm/Ja: w Q19 -> Q16 */
+  vsv_q_gain_t g_wdot_x2;     /**< c kq/(S Ja): x2 Q12 -> Q16 */
+  /* rigid-body terms */
+  vsv_q_gain_t g_m_acc;       /**< m: Q23 -> Q12 N */
+  vsv_q_gain_t g_bp_v;        /**< Bp: Q27 -> Q12 N */
+  vsv_q_gain_t m_y;           /**< m: Q31 -> x11 Q27 */
+  vsv_q_gain_t m_v;           /**< m: Q27 -> x12 Q25 */
+  /* loop 1 */
+  vsv_q_gain_t g_s1_x11;      /**< 2 p12 rho1/eps1: Q27 -> sigma Q28 */
+  vsv_q_gain_t g_s1_x12;      /**< 2 p22 rho1/eps1: Q25 -> Q28 */
+  int32_t rho1;               /**< Q19.12 N */
+  vsv_q_gain_t g_u21_x11;     /**< -2 beta1 p12: Q27 -> Q12 */
+  vsv_q_gain_t g_u21_x12;     /**< -2 beta1 p22: Q25 -> Q12 */
+  vsv_q_gain_t g_k11_x11;     /**< k11: Q27 -> Q12 */
+  vsv_q_gain_t g_k12_x12;     /**< k12: Q25 -> Q12 */
+  /* u1' */
+  vsv_q_gain_t g_jerk;        /**< m: yd''' Q17 -> Q8 N/s */
+  vsv_q_gain_t g_bpc_acc;     /**< Bp + c: Q23 -> Q8 */
+  vsv_q_gain_t g_k_v;         /**< k: Q27 -> Q8 */
+  vsv_q_gain_t g_k11_x12;     /**< k11: Q25 -> Q8 */
+  vsv_q_gain_t g_k12m_edd;    /**< k12 m: Q23 -> Q8 */
+  vsv_q_gain_t g_b1_x12;      /**< 2 beta1 p12: Q25 -> Q8 */
+  vsv_q_gain_t g_b1_edd;      /**< 2 beta1 p22 m: Q23 -> Q8 */
+  vsv_q_gain_t g_sl_x12;      /**< 2 p12 rho1^2 pi/(2 eps1): Q25 -> Q8 */
+  vsv_q_gain_t g_sl_edd;      /**< 2 p22 m rho1^2 pi/(2 eps1): Q23 -> Q8 */
+  vsv_q_gain_t g_half_t_u1d;  /**< T/2: A' Q8 N/s -> Q12 N */
+  /* loop 2 */
+  vsv_q_gain_t g_s2_z2;       /**< 2 p2 rho2/eps2: Q12 -> Q28 */
+  int32_t rho2;               /**< Q19.12 N */
+  vsv_q_gain_t g_u22_z2;      /**< -2 beta2 p2: Q12 -> Q12 */
+  /* loop 3 */
+  vsv_q_gain_t g_uk_w;        /**< Bm/km: w Q19 -> Q17 V */
+  vsv_q_gain_t g_uk_u2d;      /**< (Bm T/2 + Ja)/km: u2' Q16 -> Q17 */
+  vsv_q_gain_t g_uk_x2;       /**< c kq/(S km): x2 Q12 -> Q17 */
+  vsv_q_gain_t g_uk_z3;       /**< Ja k3/km: z3 Q19 -> Q17 */
+  int32_t rho3_0;             /**< dTb/(km (1 - rhoE3)), Q14.17 V */
+  vsv_q_gain_t g_rho3_u;      /**< rhoE3/(1 - rhoE3): Q17 -> Q17 */
+  vsv_q_gain_t g_t3_z3;       /**< (km/Ja) 2 p3 / eps3: z3 Q19 -> t3 Q23 [1/V] */
+  int32_t u_max;              /**< Q14.17 V */
+  vsv_q_gain_t g_b3_du;       /**< km/Ja: u - clip(u) Q17 -> Q16 */
+  vsv_q_gain_t g_t_u2d;       /**< T: u2' Q16 -> u2 Q19 */
+  vsv_q_gain_t g_twl;         /**< T wL: Q12 -> Q12 */
 } vsv_rc_q_config_t;
 
+/** Diagnostics of the last step (twin of vsv_rc_diag_t; mu_i as sigma_i = mu_i / eps_i). */
 typedef struct {
-  int32_t mu[3];
+  int32_t u1;         /**< Q19.12 N */
+  int32_t u1_dot;     /**< Q23.8 N/s */
+  int32_t u2;         /**< Q12.19 rad/s */
+  int32_t z2;         /**< Q19.12 N */
+  int32_t z3;         /**< Q12.19 rad/s */
+  int32_t sigma[3];   /**< mu_i / eps_i, Q3.28 */
+  int32_t rho[3];     /**< rho1, rho2 Q19.12 N; rho3 Q14.17 V */
+} vsv_rc_q_diag_t;
+
+typedef struct {
+  int32_t u2;         /**< virtual motor speed (integrated), Q12.19 rad/s */
+  int32_t dhat;       /**< lumped-disturbance estimate, Q19.12 N */
+  int32_t u_prev;     /**< last applied voltage, Q14.17 V */
+  uint32_t started;   /**< 0 until the first step initialised u2 and dhat */
+  vsv_rc_q_diag_t diag;
   uint32_t magic;
 } vsv_rc_q_state_t;
 
+/** Validates cfg (mantissas of the gains that must be positive, rho's >= 0, u_max > 0;
+ *  error VSV_E_CONFIG_BASE - VSV_RC_F_* of vsv_rc.h) and clears the state. */
 int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st);
+
+/** One tick: u in Q14.17 V (unclipped; the controller clips at u_max). VSV_E_RANGE on a
+ *  saturated output or state (state unchanged). */
 int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
                       const vsv_law_in_q_t *in, int32_t *u);
+
+/** The voltage actually applied this tick (Q14.17; 0 on a fault tick): twin of
+ *  vsv_rc_notify_output. */
+void vsv_rc_q_notify_output(vsv_rc_q_state_t *st, int32_t u_applied);
+
+/** 1 if |mu_i| <= eps_i for all three loops in the last step (VSV_STATUS_BOUNDARY_LAYER). */
 int vsv_rc_q_in_boundary_layer(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st);
 
 #ifdef __cplusplus
