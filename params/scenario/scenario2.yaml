@@ -1,6 +1,9 @@
 # Scenario 2 of the paper ('low- and high-frequency uncertainty'): per channel 0.5 bound low-frequency
 # sine + 0.3 bound high-frequency sine (15-50 Hz) + 0.2 bound band-limited random part (200 Hz).
-# Same bounds as Scenario 1 (the sum never exceeds them). docs/plant.md §6.
+# Same bounds as Scenario 1 (the sum never exceeds them). Exceptions: the thermal channels ΔQ
+# (temperature-driven flow error) and Δkm (magnet temperature) stay low-frequency only, as in
+# Scenario 1: a torque constant or an oil temperature does not vary at 15-200 Hz (torque ripple
+# is in ΔTb, flow ripple in Δdq). docs/plant.md §6.
 schema: scenario
 name: scenario2
 description: "Low- and high-frequency uncertainty plus broadband random part (paper Scenario 2), sensor noise"
@@ -47,12 +50,12 @@ values:
   ddq_noise_bw_hz: 200.0
   dQ_bound_m3_s: 5e-06
   dQ_bias_frac: 0
-  dQ_lf_amp_frac: 0.5
+  dQ_lf_amp_frac: 1.0
   dQ_lf_freq_hz: 0.1
-  dQ_hf_amp_frac: 0.3
-  dQ_hf_freq_hz: 20.0
-  dQ_noise_amp_frac: 0.2
-  dQ_noise_bw_hz: 200.0
+  dQ_hf_amp_frac: 0
+  dQ_hf_freq_hz: 0
+  dQ_noise_amp_frac: 0
+  dQ_noise_bw_hz: 0
   dTb_bound_n_m: 5
   dTb_bias_frac: 0
   dTb_lf_amp_frac: 0.5
@@ -63,12 +66,12 @@ values:
   dTb_noise_bw_hz: 200.0
   dkm_bound_n_m_v: 0.19
   dkm_bias_frac: 0
-  dkm_lf_amp_frac: 0.5
+  dkm_lf_amp_frac: 1.0
   dkm_lf_freq_hz: 0.05
-  dkm_hf_amp_frac: 0.3
-  dkm_hf_freq_hz: 15.0
-  dkm_noise_amp_frac: 0.2
-  dkm_noise_bw_hz: 200.0
+  dkm_hf_amp_frac: 0
+  dkm_hf_freq_hz: 0
+  dkm_noise_amp_frac: 0
+  dkm_noise_bw_hz: 0
   seed: 2
   sensor_seed: 202
   sensor_y_noise_m: 5.0e-6

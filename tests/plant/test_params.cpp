@@ -171,6 +171,12 @@ TEST(ParamFiles, ScenarioBandsAreAsNamed) {
     EXPECT_EQ(a.hf_amp_frac + a.noise_amp_frac, 0.0);
     EXPECT_LT(a.lf_freq_hz, 2.0);
     EXPECT_GT(b.lf_amp_frac, 0.0);
+    EXPECT_EQ(b.bound, a.bound);  // same bounds, richer content
+    if (ch == kDQ || ch == kDkm) {
+      // Thermal channels (oil temperature, magnet temperature): low-frequency in both.
+      EXPECT_EQ(b.hf_amp_frac + b.noise_amp_frac, 0.0) << channel_prefix(ch);
+      continue;
+    }
     EXPECT_GT(b.hf_amp_frac, 0.0);
     EXPECT_GT(b.noise_amp_frac, 0.0);
     EXPECT_GT(b.hf_freq_hz, 5.0 * b.lf_freq_hz);
