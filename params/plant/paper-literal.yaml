@@ -1,7 +1,8 @@
-# Table 1 taken literally: kq = 5.2 (unit '-') as m^3/rad, and eq. (5) as printed (no pump torque on
-# the motor shaft, pump_torque_coupling 0). Unknowns (Bp, Bm, valves, linkage, u_max) as in
-# 'identified', except Bm = 11.6501 (with no coupling a1 = Bm/Ja). Its loop gain is 5.2 / 3.069e-5 = 1.69e5 times the design model's: kept runnable to
-# show that every controller diverges on it (reported by Health, never NaN).
+# Table 1 taken literally: kq = 5.2 (unit '-') as m^3/rad, and eq. (5) as printed (no pump torque
+# on the motor shaft, pump_torque_coupling 0). Unknowns (Bp, valves, linkage, u_max) as in
+# 'identified'; Bm = 11.6501 (with no coupling the rigid reduction's a1 is Bm/Ja). Its loop gain is
+# 5.2 / 3.069e-5 = 1.69e5 times the design model's: kept runnable to show that every controller
+# diverges on it (reported by Health, never NaN).
 schema: plant
 name: paper-literal
 description: "Table 1 as printed: kq = 5.2 read as m^3/rad, eq. 5 literally (no pump torque on the shaft); diverges under every controller"

@@ -23,8 +23,8 @@
  * iteration, SUNDIALS dense linear solver with the analytic Jacobian, per-state tolerances
  * through an error-weight function: ewt_i = 1/(rtol_i |x_i| + atol_i) with
  * rtol = [rtol_y, rtol_ydot, rtol_p, rtol_p, rtol_omega], atol = [atol_y, atol_ydot, atol_p,
- * atol_p, atol_omega] (SimOptions; defaults [1e-8, 1e-3, 1e-4, 1e-4, 3e-7] and
- * [1e-10 m, 1e-4 m/s, 100 Pa, 100 Pa, 3e-7 rad/s]).
+ * atol_p, atol_omega] (SimOptions; defaults [1e-8, 1e-3, 1e-5, 1e-5, 3e-7] and
+ * [1e-10 m, 1e-4 m/s, 10 Pa, 10 Pa, 3e-7 rad/s]).
  * Motor-lag split (default): CVODE integrates ω̃ = ω - φ(t), where φ is the exact ZOH solution
  * of the nominal motor lag φ̇ = (k̄m u_k - Bm φ)/Ja over the tick; the command step then enters
  * the solver's ODE only continuously, and no restart is needed at each tick.

@@ -55,15 +55,16 @@ struct SimOptions {
   // Per-state tolerances (CVodeWFtolerances: ewt_i = 1/(rtol_i |x_i| + atol_i)).
   // The defaults keep y within ~1e-6 relative of a converged solution over 2 s of 1 kHz ticks
   // (plant_sim/bench): y integrates ω, so ω's local errors accumulate in y and ω is kept tight;
-  // ẏ and P carry the lightly damped oil-column mode (~1.2 kHz), whose ringing after each
-  // command step is ~1e-9 m in y and is not worth resolving (docs/plant.md §7).
+  // ẏ carries the lightly damped oil-column mode (~1.2 kHz), whose ringing after each command
+  // step is ~1e-9 m in y and is not worth resolving; P is kept to ~10 Pa because an open check
+  // valve (making up external leakage) turns pressure errors into flow errors (docs/plant.md §7).
   double rtol_y = 1e-8;
   double rtol_ydot = 1e-3;
-  double rtol_p = 1e-4;
+  double rtol_p = 1e-5;
   double rtol_omega = 3e-7;
   double atol_y_m = 1e-10;
   double atol_ydot_m_s = 1e-4;
-  double atol_p_pa = 100.0;
+  double atol_p_pa = 10.0;
   double atol_omega_rad_s = 3e-7;
   long max_steps_per_tick = 100000; ///< CVodeSetMaxNumSteps
   /// CVodeSetMaxOrd (1..5). 2: BDF2 is A-stable and damps the unresolved oil-column mode,
