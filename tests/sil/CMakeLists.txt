@@ -2,6 +2,7 @@
 # CLI errors, the comparison's ordering, and the bus log read by python-can / cantools.
 vsv_add_gtest(sil_metrics_test LABEL sil SOURCES metrics_test.cpp LIBS vsv_sil)
 vsv_add_gtest(sil_run_test LABEL sil SOURCES run_test.cpp LIBS vsv_sil)
+vsv_add_gtest(sil_peer_nodes_test LABEL sil SOURCES peer_nodes_test.cpp LIBS vsv_sil)
 vsv_add_gtest(sil_compare_test LABEL sil SOURCES compare_test.cpp LIBS vsv_sil)
 vsv_add_gtest(sil_cli_test LABEL sil SOURCES cli_test.cpp LIBS vsv_sil)
 target_compile_definitions(sil_cli_test PRIVATE VSV_SIL_EXE="$<TARGET_FILE:vsv-sil>")

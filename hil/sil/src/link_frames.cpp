@@ -110,8 +110,7 @@ class FrameLink final : public ControllerLink {
     a.u_v = cmd->drive_enable ? cmd->u_v : 0.0;
     a.drive_enable = cmd->drive_enable != 0;
     if (out.mode == VSV_NODE_MODE_FAILSAFE) {
-      a.status |= VSV_STATUS_FAULT_INTERNAL;  // reported as a controller fault by the runner
-      a.error = std::string("node entered FAILSAFE (") +
+      a.fault = std::string("node entered FAILSAFE (") +
                 ((out.status & VSV_NODE_ST_SENSOR_TIMEOUT) ? "sensor timeout" :
                  (out.status & VSV_NODE_ST_FADEC_TIMEOUT) ? "FADEC timeout" : "controller error") + ")";
     } else if (out.mode != VSV_NODE_MODE_ACTIVE || !out.ran_law) {

@@ -253,6 +253,11 @@ RunResult run_sil(const RunSpec& spec) {
     if (ec) throw SilError("--out: cannot create '" + spec.out_dir + "': " + ec.message());
   }
   ctx.bus_log_path = out.empty() ? std::string() : (out / "bus.log").string();
+  if (!out.empty() && spec.path == LinkPath::direct) {
+    std::error_code ec;
+    fs::remove(out / "bus.log", ec);  // no bus on this path: never leave a stale log behind
+    ctx.bus_log_path.clear();
+  }
   std::unique_ptr<ControllerLink> link;
   try {
     link = make_link(spec, ctx, pp, sets.controller);
@@ -298,10 +303,13 @@ RunResult run_sil(const RunSpec& spec) {
     if (!a.ok) {
       res.verdict = Verdict::lockstep_error;
       res.reason = "tick " + std::to_string(k) + ": " + a.error;
+    } else if (!a.fault.empty()) {
+      res.verdict = Verdict::controller_fault;
+      res.reason = "tick " + std::to_string(k) + ": " + a.fault + ", status 0x" + hex32(a.status);
     } else if ((a.status & VSV_STATUS_FAULT_MASK) != 0u) {
       res.verdict = Verdict::controller_fault;
       res.reason = "tick " + std::to_string(k) + ": controller status 0x" + hex32(a.status) + " (" +
-                   describe_status(a.status) + ")" + (a.error.empty() ? "" : ": " + a.error);
+                   describe_status(a.status) + ")";
     } else if (!std::isfinite(a.u_v) || !std::isfinite(a.yd_m)) {
       res.verdict = Verdict::controller_fault;
       res.reason = "tick " + std::to_string(k) + ": non-finite controller output";

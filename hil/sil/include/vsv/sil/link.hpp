@@ -33,6 +33,7 @@ struct TickAnswer {
   double y_meas_m = 0.0;       ///< rod position as the controller received it
   bool ok = true;              ///< false: lockstep broken (missing / bad frame); see error
   std::string error;
+  std::string fault;           ///< non-empty: the controller node failed safe (the cause)
 };
 
 class ControllerLink {
