@@ -24,8 +24,8 @@ parameters:
   rc_k12: {unit: "1/s", min: 0, max: 1.0e9, description: "RC f1 damping (engineered; Table 2: 100)"}
   rc_k2: {unit: "1/s", min: 0, max: 1.0e9, description: "RC f2 = -k2 z2, sets P2 = q2 / 2 k2 (Table 2: 10)"}
   rc_k3: {unit: "1/s", min: 0, max: 1.0e9, description: "RC f3 = -k3 z3, the motor-speed loop rate (Table 2: 0.005)"}
-  rc_beta1: {unit: "kg/s^2 per (kg m)^2 ... see docs", min: 0, max: 1.0e12, description: "RC u21 = -beta1 Phi1"}
-  rc_beta2: {unit: "see docs", min: 0, max: 1.0e12, description: "RC u22 = -beta2 Phi2"}
+  rc_beta1: {unit: "see docs/control-law.md §7", min: 0, max: 1.0e12, description: "RC u21 = -beta1 Phi1"}
+  rc_beta2: {unit: "see docs/control-law.md §7", min: 0, max: 1.0e12, description: "RC u22 = -beta2 Phi2"}
   rc_eps1: {unit: "N (units of mu1)", min: 0, max: 1.0e12, description: "RC boundary layer of mu1"}
   rc_eps2: {unit: "N (units of mu2)", min: 0, max: 1.0e12, description: "RC boundary layer of mu2"}
   rc_eps3: {unit: "V (units of mu3)", min: 0, max: 1.0e12, description: "RC boundary layer of mu3"}

@@ -21,7 +21,8 @@
  *  1. checks the measurements: NaN/inf -> VSV_STATUS_FAULT_MEAS_NAN; outside
  *     [y_min_m, y_max_m], |force| > force_max_n or |omega| > omega_max_rad_s ->
  *     VSV_STATUS_FAULT_MEAS_RANGE. On a fault the output is the safe output u_v = 0 V (the
- *     motor coasts; the EHA's pump stops driving the rod), the estimator is not updated, the
+ *     drive stops powering the motor: the pump neither drives nor brakes the rod; 0 V needs no
+ *     trust in any measurement), the estimator is not updated, the
  *     reference still advances (time goes on), and step returns VSV_OK. The fault is not
  *     latched here: the next valid tick resumes the law (latching is the node's job).
  *  2. the velocity estimator (vsv_vel_est.h) gives ydot_est_m_s (fed to every law);
@@ -31,8 +32,8 @@
  *     VSV_STATUS_SATURATED and u = +-u_max_v.  out.u_v is always finite, |u_v| <= u_max_v.
  *
  * Config errors: init returns VSV_E_CONFIG_BASE - field. Field numbers: 1..9 below; 10..19
- * reference (vsv_ref.h); 20..29 estimator (vsv_vel_est.h); 40..49 HTI; 50..59 SMC; 60..99 RC;
- * 160..199 RC-literal (RC field + 100). vsv_controller_config_field_name() names a code.
+ * reference (vsv_ref.h); 20..29 estimator (vsv_vel_est.h); 40..49 HTI; 50..59 SMC; 60..101 RC
+ * (VSV_RC_F_*); 160..201 RC-literal (RC field + 100). vsv_controller_config_field_name() names a code.
  * Only the selected law's config is checked (the others may be left zeroed).
  *
  * Ownership / threads: config is read-only and may be shared; a state belongs to one caller;

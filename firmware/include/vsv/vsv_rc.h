@@ -5,25 +5,37 @@
  *          - vsv_rc_*          the engineered law that works at a 1 ms tick (the product);
  *          - vsv_rc_literal_*  the paper read literally (printed bounds of Section 5, Q = I,
  *                              Table 2 values, beta1/beta2 = "rho1 = 1000, rho2 = 300"), kept
- *                              so that its failure can be shown (docs/control-law.md).
+ *                              so that its failure can be shown (docs/control-law.md §6).
  *
- * States (eq. 6):  x11 = m (y - yd), x12 = m (y' - yd'), x2 = S1 P1 - S2 P2 (measured force),
- * x3 = omega (measured). Transform (eq. 32): z1 = x1, z2 = x2 - u1, z3 = x3 - u2, with u1 the
- * virtual pressure-difference force [N] and u2 the virtual motor speed [rad/s].
- * Loop i robust control (eq. 40):
+ * States (eq. 6): x11 = m (y - yd), x12 = m (y' - yd') [kg m, kg m/s], x2 = S1 P1 - S2 P2 (the
+ * measured force) [N], x3 = omega (measured) [rad/s]. Transform (eq. 32): z1 = x1,
+ * z2 = x2 - u1, z3 = x3 - u2; u1 the virtual pressure-difference force [N], u2 the virtual
+ * motor speed [rad/s]. Robust control of loop i (eq. 40):
  *     Phi_i = B_i^T dV_i/dz_i,  V_i = z_i^T P_i z_i,  A_i^T P_i + P_i A_i = -Q_i
  *     rho_i = rho_hi / (1 - rho_Ei),   mu_i = Phi_i rho_i
- *     u1i   = -rho_i sign(mu_i)            |mu_i| >  eps_i
- *     u1i   = -rho_i sin(pi mu_i / 2 eps_i) |mu_i| <= eps_i      (polynomial sine, bit-exact)
- *     u2i   = -beta_i Phi_i (i < 3)
- * The engineered law adds the *known* part of each h_i (Assumption 2) as a compensation term
- * and bounds only the uncertain remainder with rho_hi; docs/control-law.md gives every term,
- * the loop bandwidths and each deviation from the paper with its reason.
+ *     u1i   = -rho_i sign(mu_i)             |mu_i| >  eps_i
+ *     u1i   = -rho_i sin(pi mu_i / 2 eps_i)  |mu_i| <= eps_i     (polynomial sine, bit-exact)
+ *     u2i   = -beta_i Phi_i                 (i < 3)
  *
- * Units: SI everywhere, named in each field. Tick: the law is static in the measurements (it
- * keeps no dynamic state besides what the docs list) and is evaluated once per tick.
+ * The engineered law, per tick (docs/control-law.md §5 gives every term and the reasons):
+ *   dhat    lumped load + friction disturbance from the measured force (first order, w_L):
+ *           d_meas = x2 - m a_m - Bp v - Ff(y, v),  a_m = G (km u_prev - Bm w - c kq x2/S) / Ja
+ *   loop 1  u1 = m yd'' + Bp v + Ff + dhat - k11 x11 - k12 x12 + u11 + u21: the known part of
+ *           -h1 is compensated, rho_h1 bounds only the residual (controller-file design bounds)
+ *   u1'     analytic from the jerk yd''', x12 and a_m (no finite differences); loop 2 uses its
+ *           inertial part A' (A = u1 - Bp v - Ff - dhat = m a*)
+ *   loop 2  on the slow manifold of the oil column (x2 follows the rod's inertia within a tick):
+ *           F2 = A + (T/2) A' + u12 + u22,  u2' = F2 / (m G),  u2 integrated with anti-windup
+ *           (G = rod speed per motor speed, the rigid-fluid flow gain)
+ *   loop 3  u = (Bm (w + T u2'/2) + c kq x2/S + Ja (u2' - k3 z3)) / km + u13,
+ *           rho_h3 = dTb/km + rho_E3 |u_known|,  rho_E3 = dkm/km
+ * (v = the velocity of vsv_law_in_t, w = omega.) Units of beta_i and eps_i follow from Phi_i
+ * (P_i times a state); docs/control-law.md §5/§7 give the resulting loop rates. State: u2 (virtual
+ * speed), dhat, the last applied voltage.
+ *
+ * Timing: called once per tick with this tick's measurements; the output is held for a tick.
  * Ownership / threads: caller-owned config (const) and state; not thread-safe on one state.
- * Complexity: O(1), a fixed number of float operations, no loops beyond fixed small bounds.
+ * Complexity: O(1), a fixed number of float operations, no loops, no heap, no recursion.
  */
 #ifndef VSV_RC_H
 #define VSV_RC_H
