@@ -65,7 +65,8 @@ def ok(r: dict | None) -> bool:
 def section(data: dict, out: Path) -> tuple[list[str], list[str]]:
     """Markdown lines for one compare directory, and the list of findings (losses)."""
     tick_ms = float(data["tick_s"]) * 1e3
-    lines = [f"## Plant `{data['plant']}`, tick {tick_ms:g} ms, path `{data.get('path', 'frames')}`",
+    lines = [f"## Plant `{data['plant']}`, tick {tick_ms:g} ms, controller set "
+             f"`{data.get('controller_params', 'default')}`, path `{data.get('path', 'frames')}`",
              "", f"Source: `{out}/compare.json`. Error e = y − yd [m] (x11 = m e; ratios do not "
              "depend on m). Integrals over the whole run, trapezoidal rule (docs/sil.md).", ""]
     findings: list[str] = []

@@ -106,6 +106,14 @@ TEST(SilMetrics, ChatterCountsReversalsOfTheIncrementInTheSteadyWindow) {
   EXPECT_EQ(compute_metrics(s).chatter_per_s, 0.0);
   for (std::size_t k = 0; k <= n; ++k) s[k].u_v = 2.0 + ((k % 2) ? 2e-7 : -2e-7);
   EXPECT_EQ(compute_metrics(s).chatter_per_s, 0.0);
+  EXPECT_EQ(compute_metrics(s).chatter_raw_per_s, 0.0);
+  // A wider dead-band ignores a small alternation that the raw count sees.
+  for (std::size_t k = 0; k <= n; ++k) s[k].u_v = 2.0 + ((k % 2) ? 0.1 : -0.1);
+  vsv::sil::MetricOptions wide;
+  wide.chatter_deadband_v = 2.7;
+  const Metrics mw = compute_metrics(s, wide);
+  EXPECT_EQ(mw.chatter_per_s, 0.0);
+  EXPECT_NEAR(mw.chatter_raw_per_s, 199.0 / 0.2, 1e-6);
 }
 
 TEST(SilMetrics, SettlingTimeFromTheLastDemandChange) {

@@ -35,6 +35,9 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
       ->capture_default_str();
   cmd_run->add_option("--plant", run.plant, "Plant: identified|paper-literal|FILE")
       ->capture_default_str();
+  cmd_run->add_option("--controller-params", run.controller_params,
+                      "Controller parameter set: default|tick10ms|FILE")
+      ->capture_default_str();
   auto* dur = cmd_run->add_option("--duration", run_duration, "Run length [s] (default sil.duration_s)")
                   ->check(CLI::Range(1e-3, 600.0));
   cmd_run->add_option("--set", run.sets,
@@ -54,6 +57,9 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
       ->check(CLI::Range(static_cast<std::int64_t>(10), static_cast<std::int64_t>(100000)))
       ->capture_default_str();
   cmd_cmp->add_option("--plant", cmp.plant, "Plant: identified|paper-literal|FILE")
+      ->capture_default_str();
+  cmd_cmp->add_option("--controller-params", cmp.controller_params,
+                      "Controller parameter set: default|tick10ms|FILE")
       ->capture_default_str();
   auto* cdur = cmd_cmp->add_option("--duration", cmp_duration, "Run length [s]")
                    ->check(CLI::Range(1e-3, 600.0));

@@ -81,6 +81,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
       rs.controller = ctl;
       rs.scenario = scn;
       rs.plant = spec.plant;
+      rs.controller_params = spec.controller_params;
       rs.params_dir = spec.params_dir;
       rs.tick_us = spec.tick_us;
       rs.duration_s = spec.duration_s;
@@ -112,6 +113,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
   j["tick_s"] = tick_s;
   j["plant"] = entries.empty() ? spec.plant : entries.front().result.plant_name;
   j["path"] = to_string(spec.path);
+  j["controller_params"] = spec.controller_params;
   j["m_kg"] = entries.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(entries.front().result.m_kg);
   j["error"] = "e = y - yd [m] (not x11 = m e; ratios do not depend on m)";
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
@@ -160,7 +162,8 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
 
   // The table.
   table << "vsv-sil compare: plant " << j["plant"].get<std::string>() << ", tick "
-        << cell(tick_s * 1e3, "%g") << " ms, path " << to_string(spec.path)
+        << cell(tick_s * 1e3, "%g") << " ms, controller set " << spec.controller_params
+        << ", path " << to_string(spec.path)
         << ", e = y - yd [m]\n";
   for (const std::string& scn : spec.scenarios) {
     table << "\n" << scn << "\n";

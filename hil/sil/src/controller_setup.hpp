@@ -19,6 +19,7 @@ namespace vsv::sil {
 vsv_controller_config_t build_controller_config(const std::string& controller,
                                                 std::int64_t tick_us,
                                                 const std::string& plant_name_or_path,
+                                                const std::string& controller_name_or_path,
                                                 const std::string& params_dir,
                                                 const std::vector<std::string>& plant_overrides,
                                                 const std::vector<std::string>& overrides);

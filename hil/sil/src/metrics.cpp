@@ -92,13 +92,18 @@ Metrics compute_metrics(const std::vector<MetricSample>& s, const MetricOptions&
   m.steady_error_m = abs_acc / w_span;
 
   // Chatter: sign reversals of du in the window, with a dead-band.
-  int last_sign = 0;
-  std::size_t reversals = 0;
+  int last_sign = 0, last_sign_raw = 0;
+  std::size_t reversals = 0, reversals_raw = 0;
   double tv = 0.0, du2 = 0.0;
   for (std::size_t k = k0 + 1; k < n; ++k) {
     const double du = s[k].u_v - s[k - 1].u_v;
     tv += std::fabs(du);
     du2 += du * du;
+    if (std::fabs(du) > 1e-6) {
+      const int sr = du > 0.0 ? 1 : -1;
+      if (last_sign_raw != 0 && sr != last_sign_raw) ++reversals_raw;
+      last_sign_raw = sr;
+    }
     if (std::fabs(du) <= opt.chatter_deadband_v) continue;
     const int sign = du > 0.0 ? 1 : -1;
     if (last_sign != 0 && sign != last_sign) ++reversals;
@@ -106,6 +111,7 @@ Metrics compute_metrics(const std::vector<MetricSample>& s, const MetricOptions&
   }
   m.chatter_per_s = static_cast<double>(reversals) / w_span;
   m.chatter_tv_v_s = tv / w_span;
+  m.chatter_raw_per_s = static_cast<double>(reversals_raw) / w_span;
   m.du_rms_v = std::sqrt(du2 / static_cast<double>(n - 1 - k0));
   return m;
 }

@@ -26,6 +26,7 @@ nlohmann::ordered_json metrics_to_json(const std::optional<Metrics>& om) {
   j["max_abs_u_v"] = num(m.max_abs_u_v);
   j["rms_u_v"] = num(m.rms_u_v);
   j["chatter"] = num(m.chatter_per_s);
+  j["chatter_raw"] = num(m.chatter_raw_per_s);
   j["chatter_tv_v_s"] = num(m.chatter_tv_v_s);
   j["du_rms_v"] = num(m.du_rms_v);
   j["steady_window_s"] = {num(m.steady_window_start_s), num(m.steady_window_end_s)};

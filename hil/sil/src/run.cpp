@@ -165,6 +165,7 @@ nlohmann::ordered_json result_json(const RunResult& r, const RunSpec& spec, cons
   j["controller"] = r.controller;
   j["scenario"] = r.scenario_name;
   j["plant"] = r.plant_name;
+  j["controller_params"] = spec.controller_params;
   j["path"] = to_string(spec.path);
   j["tick_s"] = r.tick_s;
   j["duration_s"] = r.duration_s;
@@ -363,7 +364,8 @@ std::unique_ptr<ControllerLink> make_link(const RunSpec& spec, const RunContext&
                                           const std::vector<std::string>& controller_overrides) {
   const ResolvedSets sets = resolve_sets(spec.sets, ctx.params_dir);
   const vsv_controller_config_t cfg = build_controller_config(
-      spec.controller, spec.tick_us, spec.plant, ctx.params_dir, sets.plant, controller_overrides);
+      spec.controller, spec.tick_us, spec.plant, spec.controller_params, ctx.params_dir, sets.plant,
+      controller_overrides);
   if (spec.path == LinkPath::direct) return make_direct_link(cfg);
   return make_frames_link(cfg, ctx);
 }

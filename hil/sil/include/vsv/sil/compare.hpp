@@ -13,6 +13,7 @@ namespace vsv::sil {
 struct CompareSpec {
   std::int64_t tick_us = 1000;
   std::string plant = "identified";
+  std::string controller_params = "default";
   std::string params_dir;
   std::vector<std::string> sets;
   LinkPath path = LinkPath::frames;

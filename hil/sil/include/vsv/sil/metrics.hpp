@@ -21,6 +21,7 @@
 //                  The runner sets the dead-band to 1 % of the drive limit u_max_v (2.7 V on the
 //                  identified plant), so sensor-noise jitter of a fraction of a volt does not
 //                  count and a switching (bang-bang) law counts fully.
+//   chatter_raw    the same count with a 1e-6 V dead-band (docs/control-law.md §10's measure).
 //   chatter_tv_v_s total variation sum |du_k| per second in the steady window [V/s].
 //   du_rms_v       RMS of du_k in the steady window [V] (jitter amplitude per tick).
 // Thread safety: pure functions on values.
@@ -54,6 +55,7 @@ struct Metrics {
   double max_abs_u_v = 0.0;
   double rms_u_v = 0.0;
   double chatter_per_s = 0.0;
+  double chatter_raw_per_s = 0.0;
   double chatter_tv_v_s = 0.0;
   double du_rms_v = 0.0;
   double steady_window_start_s = 0.0;

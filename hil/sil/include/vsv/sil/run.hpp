@@ -47,6 +47,7 @@ struct RunSpec {
   std::string controller = "rc";      ///< rc | rc-literal | smc | hti
   std::string scenario = "nominal";   ///< name under params/scenario or a file
   std::string plant = "identified";   ///< name under params/plant or a file
+  std::string controller_params = "default";  ///< name under params/controller or a file
   std::string params_dir;             ///< empty: the source tree's params/
   std::int64_t tick_us = 1000;
   std::optional<double> duration_s;   ///< empty: sil.duration_s
