@@ -33,15 +33,6 @@ else()
   set(VSV_MCU_APP standin CACHE INTERNAL "")
 endif()
 
-# vsv_mcu_config.h sets the fields the RC implementation appends to vsv_rc_config_t only when
-# the header has them (so the port builds against the law before and after that change).
-set(rc_h ${CMAKE_CURRENT_SOURCE_DIR}/../../include/vsv/vsv_rc.h)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rc_h})
-file(READ ${rc_h} rc_h_text)
-string(FIND "${rc_h_text}" "load_est_w_rad_s" rc_appended)
-if(rc_appended GREATER -1)
-  list(APPEND app_defs VSV_MCU_RC_APPENDED=1)
-endif()
 set(VSV_MCU_APP_DEFS ${app_defs} CACHE INTERNAL "")
 
 add_library(vsv_port_${part} OBJECT
