@@ -65,7 +65,11 @@ TEST(SilCli, BadArgumentsNameTheFlag) {
   expect_bad("run --controller hti --scenario nominal --plant nowhere" + out, "--plant");
   expect_bad("run --controller hti --scenario nominal --tick-us 0" + out, "--tick-us");
   expect_bad("run --controller hti --scenario nominal --tick-us abc" + out, "--tick-us");
+  expect_bad("run --controller hti --scenario nominal --tick-us 50" + out, "--tick-us");
+  expect_bad("run --controller hti --scenario nominal --tick-us 20000" + out, "--tick-us");
   expect_bad("run --controller hti --scenario nominal --duration -1" + out, "--duration");
+  expect_bad("run --controller hti --scenario nominal --tick-us 10000 --duration 0.015" + out, "--duration");
+  expect_bad("run --controller hti --scenario nominal --controller-params nowhere" + out, "nowhere");
   expect_bad("run --controller hti --scenario nominal --duration 1e9" + out, "--duration");
   expect_bad("run --controller hti --scenario nominal --path can" + out, "--path");
   expect_bad("run --controller hti --scenario nominal --frobnicate 3" + out, "--frobnicate");

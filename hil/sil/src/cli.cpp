@@ -30,8 +30,8 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
       ->check(CLI::IsMember({"rc", "rc-literal", "smc", "hti"}));
   cmd_run->add_option("--scenario", run.scenario, "Scenario: nominal|scenario1|scenario2|FILE")
       ->required();
-  cmd_run->add_option("--tick-us", run.tick_us, "Control tick [us]")
-      ->check(CLI::Range(static_cast<std::int64_t>(10), static_cast<std::int64_t>(100000)))
+  cmd_run->add_option("--tick-us", run.tick_us, "Control tick [us], 100..10000 (the firmware's 0.1..10 ms)")
+      ->check(CLI::Range(static_cast<std::int64_t>(100), static_cast<std::int64_t>(10000)))
       ->capture_default_str();
   cmd_run->add_option("--plant", run.plant, "Plant: identified|paper-literal|FILE")
       ->capture_default_str();
@@ -53,8 +53,8 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
   double cmp_duration = 0.0;
   CLI::App* cmd_cmp = app.add_subcommand(
       "compare", "The paper's comparison: {rc,smc,hti} x {scenario1,scenario2} -> compare.json");
-  cmd_cmp->add_option("--tick-us", cmp.tick_us, "Control tick [us]")
-      ->check(CLI::Range(static_cast<std::int64_t>(10), static_cast<std::int64_t>(100000)))
+  cmd_cmp->add_option("--tick-us", cmp.tick_us, "Control tick [us], 100..10000 (the firmware's 0.1..10 ms)")
+      ->check(CLI::Range(static_cast<std::int64_t>(100), static_cast<std::int64_t>(10000)))
       ->capture_default_str();
   cmd_cmp->add_option("--plant", cmp.plant, "Plant: identified|paper-literal|FILE")
       ->capture_default_str();

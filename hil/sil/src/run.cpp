@@ -203,8 +203,9 @@ RunResult run_sil(const RunSpec& spec) {
       spec.controller != "hti") {
     throw SilError("--controller: '" + spec.controller + "' is not one of rc, rc-literal, smc, hti");
   }
-  if (spec.tick_us < 10 || spec.tick_us > 100000) {
-    throw SilError("--tick-us: " + std::to_string(spec.tick_us) + " outside [10, 100000]");
+  if (spec.tick_us < 100 || spec.tick_us > 10000) {
+    throw SilError("--tick-us: " + std::to_string(spec.tick_us) +
+                   " outside [100, 10000] (the firmware accepts 0.1 .. 10 ms)");
   }
   const std::string params_dir = spec.params_dir.empty() ? default_params_dir() : spec.params_dir;
 
@@ -232,6 +233,9 @@ RunResult run_sil(const RunSpec& spec) {
   res.scenario_name = sp.name;
   res.tick_s = static_cast<double>(spec.tick_us) * 1e-6;
   res.duration_s = spec.duration_s ? *spec.duration_s : ctx.sil.duration_s;
+  if (res.duration_s * 1e6 < 2.0 * static_cast<double>(spec.tick_us)) {
+    throw SilError("--duration: " + fmt_double(res.duration_s) + " s is shorter than two ticks");
+  }
   ctx.m_kg = pp.m_kg;
   res.m_kg = pp.m_kg;
   ctx.tick_us = spec.tick_us;
