@@ -77,9 +77,15 @@ def main(argv: list[str]) -> int:
         runs = [r for r in results if r["scenario"] == scn]
         # Figs 4, 5: x11 and u over time.
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+        skipped = []
         for r in runs:
             c = r["controller"]
-            tr = read_trace(out / r.get("run_dir", f"{c}_{scn}") / "trace.csv")
+            tpath = out / r.get("run_dir", f"{c}_{scn}") / "trace.csv"
+            if r.get("verdict", "ok") == "config_error" or (
+                    not tpath.is_file() and r.get("verdict", "ok") != "ok"):
+                skipped.append(f"{LABELS.get(c, c)}: {r.get('verdict')}")  # the run never started
+                continue
+            tr = read_trace(tpath)
             label = LABELS.get(c, c)
             if r.get("verdict", "ok") != "ok":
                 label += f" (stopped: {r['verdict']} at {r.get('t_stop_s', 0):.3f} s)"
@@ -89,7 +95,10 @@ def main(argv: list[str]) -> int:
         ax1.set_ylabel(x11_label)
         ax1.grid(True, alpha=0.3)
         ax1.legend(loc="best", fontsize=8)
-        ax1.set_title(f"{scn}: tracking error and voltage — plant {plant}, tick {tick_ms:g} ms")
+        title = f"{scn}: tracking error and voltage — plant {plant}, tick {tick_ms:g} ms"
+        if skipped:
+            title += "\n(not run: " + "; ".join(skipped) + ")"
+        ax1.set_title(title, fontsize=10)
         ax2.set_ylabel("u [V]")
         ax2.set_xlabel("t [s]")
         ax2.grid(True, alpha=0.3)

@@ -2,6 +2,7 @@
 """Markdown report of a `vsv-sil compare` output directory: DIR/report.md.
 
     .venv/bin/python tools/report_compare.py out/compare [MORE_DIRS...]
+    .venv/bin/python tools/report_compare.py --tables DIR...   # tables only, to stdout
 
 Puts the measured metrics and the ratios SMC/RC and HTI/RC beside the paper's (Sun et al.,
 Biomimetics 2024, 9, 778, Section 6), flags every place where RC does not beat a baseline,
@@ -171,11 +172,32 @@ def deviations() -> list[str]:
     return lines
 
 
+def sil_section(word: str) -> list[str]:
+    """The body of the docs/sil.md section whose heading contains `word` (e.g. "10 ms")."""
+    p = ROOT / "docs" / "sil.md"
+    if not p.is_file():
+        return []
+    parts = re.split(r"(?m)^(#{1,6} .*)$", p.read_text())
+    for i in range(1, len(parts), 2):
+        if word in parts[i]:
+            return [parts[i + 1].strip(), "", "(Source: [docs/sil.md](../../docs/sil.md).)"]
+    return []
+
+
 def main(argv: list[str]) -> int:
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 1
-    dirs = [Path(a) for a in argv[1:]]
+    tables_only = argv[1] == "--tables"
+    dirs = [Path(a) for a in argv[(2 if tables_only else 1):]]
+    if not dirs:
+        print(__doc__, file=sys.stderr)
+        return 1
+    if tables_only:
+        for d in dirs:
+            lines, _, _ = section(load(d), d)
+            print("\n".join(l for l in lines if "![" not in l))
+        return 0
     out = dirs[0]
     md = ["# VSV-EHA: the paper's comparison, reproduced in SIL", "",
           "RC (the paper's three-loop backstepping robust control, as implemented in "
@@ -195,6 +217,9 @@ def main(argv: list[str]) -> int:
         ["- Nowhere: RC beats SMC and HTI on all four metrics in both scenarios."]
     md += ["", "## Other differences from the paper's picture", ""]
     md += [f"- {f}" for f in all_notes] if all_notes else ["- None found automatically."]
+    tick10 = sil_section("10 ms")
+    if tick10:
+        md += ["", "## At the paper's 10 ms tick (from docs/sil.md)", ""] + tick10
     md += ["", "## Deviations from the paper", "",
            "Collected from the project's design notes (each is explained there):", ""]
     md += deviations()
