@@ -334,8 +334,9 @@ RunResult run_sil(const RunSpec& spec) {
     const plant::AdvanceStatus st = sim.advance_to(t_of(k + 1), a.u_v);
     if (st != plant::AdvanceStatus::Ok) {
       res.verdict = st == plant::AdvanceStatus::Diverged ? Verdict::plant_limit : Verdict::plant_failure;
-      res.reason = std::string("advancing from t = ") + fmt_double(t) + " s: " + plant::to_string(st) +
-                   ": " + sim.health().message;
+      const std::string msg = sim.health().message;  // names the status already
+      res.reason = std::string("advancing from t = ") + fmt_double(t) + " s: " +
+                   (msg.empty() ? std::string(plant::to_string(st)) : msg);
       break;
     }
   }
