@@ -180,7 +180,13 @@ def sil_section(word: str) -> list[str]:
     parts = re.split(r"(?m)^(#{1,6} .*)$", p.read_text())
     for i in range(1, len(parts), 2):
         if word in parts[i]:
-            return [parts[i + 1].strip(), "", "(Source: [docs/sil.md](../../docs/sil.md).)"]
+            level = len(parts[i]) - len(parts[i].lstrip("#"))
+            body = parts[i + 1]
+            j = i + 2  # with the deeper sub-sections that follow
+            while j < len(parts) and (len(parts[j]) - len(parts[j].lstrip("#"))) > level:
+                body += parts[j] + parts[j + 1]
+                j += 2
+            return [body.strip(), "", "(Source: [docs/sil.md](../../docs/sil.md).)"]
     return []
 
 
