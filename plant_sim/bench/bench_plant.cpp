@@ -1,5 +1,6 @@
 // Plant benchmark (not a test): 2 s of the EHA plant driven by fixed 1 kHz voltage sequences.
-// Prints, per sequence: wall time per tick (median of repeated runs), CVODE steps, RHS and
+// Prints, per sequence: wall time and thread CPU time per tick (median of repeated runs; the CPU
+// time excludes time the thread waits for a core on a loaded host), CVODE steps, RHS and
 // Jacobian evaluations, error-test failures per tick, and the trajectory error against a
 // converged reference (same input, tolerances 1e-12) computed in the same run:
 // max_k |y_k - y_ref,k| / |y_ref,k| and max_k |y_k - y_ref,k| / l.
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -55,8 +57,15 @@ std::vector<Sequence> sequences(double hold_v) {
   return out;
 }
 
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
 struct Result {
   double us_per_tick = 0;
+  double cpu_us_per_tick = 0;
   vsv::plant::SolverStats stats;
   std::vector<double> y;
   bool ok = true;
@@ -69,6 +78,7 @@ Result run(const vsv::plant::PlantParams& p, const vsv::plant::ScenarioParams& s
   Simulator sim(p, s, o);
   r.y.reserve(u.size());
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_us();
   for (int k = 0; k < kTicks; ++k) {
     if (sim.advance_to((k + 1) * kDt, u[static_cast<std::size_t>(k)]) != AdvanceStatus::Ok) {
       r.ok = false;
@@ -78,6 +88,7 @@ Result run(const vsv::plant::PlantParams& p, const vsv::plant::ScenarioParams& s
     r.y.push_back(sim.state().y_m);
   }
   const auto t1 = std::chrono::steady_clock::now();
+  r.cpu_us_per_tick = (thread_cpu_us() - c0) / kTicks;
   r.us_per_tick = std::chrono::duration<double, std::micro>(t1 - t0).count() / kTicks;
   r.stats = sim.stats();
   return r;
@@ -138,13 +149,15 @@ int main(int argc, char** argv) {
                 opt.rtol_omega, opt.atol_y_m, opt.atol_ydot_m_s, opt.atol_p_pa, opt.atol_omega_rad_s, opt.max_order, opt.split_motor_lag ? "yes" : "no", opt.reinit_on_input_change ? "yes" : "no");
     for (const auto& seq : sequences(hold)) {
       const Result r_ref = run(p, s, ref, seq.u);
-      std::vector<double> times;
+      std::vector<double> times, cpu;
       Result r;
       for (int k = 0; k < std::max(1, reps); ++k) {
         r = run(p, s, opt, seq.u);
         times.push_back(r.us_per_tick);
+        cpu.push_back(r.cpu_us_per_tick);
       }
       std::sort(times.begin(), times.end());
+      std::sort(cpu.begin(), cpu.end());
       double max_rel = 0, max_abs = 0;
       const std::size_t n = std::min(r.y.size(), r_ref.y.size());
       for (std::size_t k = 0; k < n; ++k) {
@@ -156,6 +169,7 @@ int main(int argc, char** argv) {
       std::printf("\n[%s]%s%s\n", seq.name, r.ok ? "" : "  FAILED: ", r.ok ? "" : r.msg.c_str());
       std::printf("  wall time per tick     %8.2f us (median of %d; min %.2f, max %.2f)\n", times[times.size() / 2],
                   reps, times.front(), times.back());
+      std::printf("  thread CPU per tick    %8.2f us (median; min %.2f)\n", cpu[cpu.size() / 2], cpu.front());
       std::printf("  CVODE steps per tick   %8.2f\n", r.stats.steps / t);
       std::printf("  RHS evals per tick     %8.2f\n", r.stats.rhs_evals / t);
       std::printf("  Jacobian evals / tick  %8.3f\n", r.stats.jac_evals / t);
