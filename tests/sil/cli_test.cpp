@@ -1,6 +1,7 @@
 // vsv-sil command line (label sil): bad arguments => exit != 0 and a message naming the flag;
 // a diverging run => exit 2 with the verdict on stderr; a good run => the three files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <sys/wait.h>
 
@@ -90,6 +91,19 @@ TEST(SilCli, GoodRunWritesTheThreeFiles) {
     EXPECT_GT(fs::file_size(o / f), 100u) << f;
   }
   EXPECT_NE(slurp(o / "metrics.json").find("\"verdict\": \"ok\""), std::string::npos);
+}
+
+TEST(SilCli, TwoProcessesWriteIdenticalBytes) {
+  const fs::path a = dir() / "proc_a", b = dir() / "proc_b";
+  for (const fs::path& o : {a, b}) {
+    const Result r = run("run --controller rc --scenario scenario2 --duration 0.5 --out '" + o.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  for (const char* f : {"trace.csv", "metrics.json", "bus.log"}) {
+    const std::string x = slurp(a / f), y = slurp(b / f);
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_TRUE(x == y) << f << " differs between two processes";
+  }
 }
 
 TEST(SilCli, DivergingRunExitsTwoWithTheVerdictOnStderr) {

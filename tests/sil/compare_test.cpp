@@ -3,6 +3,7 @@
 // tuned targets. If a law changes and an ordering flips, the test fails and docs/sil.md and
 // the report must be revisited — not the scenario.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,6 @@
 // SIL runs end to end (label sil): determinism, direct vs frames path, divergence, --set.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
