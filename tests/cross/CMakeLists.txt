@@ -93,6 +93,24 @@ foreach(core IN LISTS cores)
                          TIMEOUT 900)
   endif()
 endforeach()
+# Recorded closed-loop inputs: a short SIL run (RC, scenario 1, frames path) records trace.csv;
+# the replay then runs on it (all laws: the other laws see the RC loop's measurements).
+if(have_host_bench AND TARGET vsv-sil)
+  set(sil_out ${CMAKE_CURRENT_BINARY_DIR}/sil_rc_scenario1)
+  add_test(NAME cross_sil_trace
+           COMMAND ${CMAKE_COMMAND} -DSIL=$<TARGET_FILE:vsv-sil> -DOUT=${sil_out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sil_trace.cmake)
+  set_tests_properties(cross_sil_trace PROPERTIES LABELS cross FIXTURES_SETUP cross_sil_trace)
+  foreach(core IN LISTS cores)
+    add_test(NAME cross_replay_sil_trace_${core}
+             COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/${core}
+                     --host $<TARGET_FILE:vsv_bench_host> --inputs ${sil_out}/trace.csv
+                     --rows ${rows_${core}} --edge)
+    set_tests_properties(cross_replay_sil_trace_${core} PROPERTIES LABELS cross TIMEOUT 900
+                         FIXTURES_REQUIRED "cross_${core};cross_sil_trace")
+  endforeach()
+endif()
+
 # Negative control: an 8-ulp change of one input (y of row 40) on the MCU side must be reported.
 if(have_host_bench)
   add_test(NAME cross_replay_negative_control

@@ -62,6 +62,13 @@ def run_host(host: str, path: str, law: str, inp_file: Path, out_file: Path) -> 
     return rows
 
 
+def truncated(inp, n: int):
+    from inputs import Inputs
+    if len(inp) <= n:
+        return inp
+    return Inputs(inp.tick[:n], inp.rows[:n], inp.source + f" (first {n} rows)")
+
+
 def perturbed(inp, row: int):
     from inputs import Inputs
     if row >= len(inp):
@@ -78,6 +85,7 @@ def main(argv=None) -> int:
     ap.add_argument("--host", required=True, help="vsv_bench_host executable (host build)")
     ap.add_argument("--inputs")
     ap.add_argument("-n", type=int, default=300)
+    ap.add_argument("--rows", type=int, default=0, help="use only the first ROWS recorded rows")
     ap.add_argument("--edge", action="store_true")
     ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
     ap.add_argument("--paths", default="law,node")
@@ -93,6 +101,8 @@ def main(argv=None) -> int:
         if not Path(a.host).is_file():
             raise BuildError(f"{a.host}: host bench executable not found")
         inp = load(a.inputs, a.n)
+        if a.rows > 0:
+            inp = truncated(inp, a.rows)
         if a.edge:
             inp = with_edge_cases(inp)
         laws = [x for x in a.laws.split(",") if x]
