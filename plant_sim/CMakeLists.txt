@@ -6,7 +6,7 @@ target_include_directories(vsv_param_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(vsv_param_file PUBLIC yaml-cpp)
 vsv_host_flags(vsv_param_file)
 
-# Plant model + simulator. Eigen is used by the tests and derived quantities, SUNDIALS here.
+# Plant model + simulator (SUNDIALS CVODE; Eigen is used by the plant tests).
 add_library(vsv_plant
     src/params.cpp
     src/eha_model.cpp
@@ -21,18 +21,14 @@ target_link_libraries(vsv_plant
 vsv_host_flags(vsv_plant)
 
 # vsv-plant CLI (info, run).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_executable(vsv-plant cli/main.cpp cli/profile.cpp)
 target_include_directories(vsv-plant PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(vsv-plant PRIVATE vsv_plant CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(vsv-plant PRIVATE VSV_PARAMS_DIR="${VSV_PARAMS_DIR}")
 vsv_host_flags(vsv-plant)
-endif()
 
 # Benchmark (not a test): build target vsv_plant_bench, run by hand.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_plant.cpp)
 add_executable(vsv_plant_bench bench/bench_plant.cpp)
 target_link_libraries(vsv_plant_bench PRIVATE vsv_plant)
 target_compile_definitions(vsv_plant_bench PRIVATE VSV_PARAMS_DIR="${VSV_PARAMS_DIR}")
 vsv_host_flags(vsv_plant_bench)
-endif()

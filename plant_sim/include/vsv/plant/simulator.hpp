@@ -1,9 +1,11 @@
 // vsv::plant::Simulator — the EHA plant the harness drives one control tick at a time.
 //
-// Integration: SUNDIALS CVODE (6.x), BDF, Newton iteration, dense direct linear solver with the
-// analytic Jacobian of eha_model.hpp, per-state absolute tolerances. Each advance_to(t, u)
-// holds u constant (zero-order hold) and integrates to exactly t (CVodeSetStopTime), so a
-// tick never integrates past the next command.
+// Integration: SUNDIALS CVODE (6.x), BDF (order <= 2 by default), Newton iteration, dense
+// direct linear solver with the analytic Jacobian of eha_model.hpp, per-state relative and
+// absolute tolerances (SimOptions). Each advance_to(t, u) holds u constant (zero-order hold) and
+// integrates to exactly t (CVodeSetStopTime), so a tick never integrates past the next command.
+// The nominal motor lag is solved exactly per tick (SimOptions::split_motor_lag), so a command
+// step needs no solver restart. Defaults keep y within 1e-6 (relative) of a converged solution.
 //
 // Physical limits:
 //  - u is clamped to ±u_max_v (drive saturation; counted in Health::saturated_ticks).
@@ -14,7 +16,7 @@
 //    are part of the model; P < p_vapour_pa is counted as cavitation (warning), P <= 0 or
 //    P > burst_pressure_pa or |ω| > omega_max_rad_s is divergence (fatal).
 //
-// Errors never produce NaN: a non-finite u, a non-increasing t, a CVODE failure or a state
+// Errors never produce NaN: a non-finite u, a t before time_s(), a CVODE failure or a state
 // leaving physical bounds returns a non-Ok AdvanceStatus and sets Health::ok = false with a
 // message; the fault is sticky (later calls return AdvanceStatus::Faulted) and state() keeps
 // the last good (finite) state. Construction errors (bad parameters, SUNDIALS set-up) throw
@@ -22,7 +24,8 @@
 //
 // Thread safety: one Simulator per thread; instances are independent. Not copyable (owns CVODE
 // memory), movable.
-// Cost: a few CVODE steps per 1 kHz tick (see plant_sim/bench, docs/plant.md §7).
+// Cost (vsv_plant_bench, 1 kHz ticks): 1-2 CVODE steps and 1.4-4.2 µs CPU per tick for the
+// nominal and scenario1 sets, ~6.5 steps and 10-12 µs in scenario2 (docs/plant.md §7).
 #pragma once
 
 #include <cstdint>
