@@ -1,5 +1,5 @@
 # Scenario 2 of the paper ('low- and high-frequency uncertainty'): per channel 0.5 bound low-frequency
-# sine + 0.3 bound high-frequency sine (15-50 Hz) + 0.2 bound band-limited random part (200 Hz).
+# sine + 0.3 bound high-frequency sine (25-50 Hz) + 0.2 bound band-limited random part (200 Hz).
 # Same bounds as Scenario 1 (the sum never exceeds them). Exceptions: the thermal channels ΔQ
 # (temperature-driven flow error) and Δkm (magnet temperature) stay low-frequency only, as in
 # Scenario 1: a torque constant or an oil temperature does not vary at 15-200 Hz (torque ripple
