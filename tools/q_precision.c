@@ -354,6 +354,55 @@ static void row_isqrt(void) {
   add_row("isqrt64", "vsv_q_isqrt64", "u64", "floor(sqrt) u32", "LSB", n, worst, 1.0);
 }
 
+/* ---------------------------------------------------------------- M0+ fast paths */
+static void row_fast(void) {
+  double w_fast = 0.0, w_q15 = 0.0, w_sin15 = 0.0, w_sinc = 0.0;
+  long n_fast = 0, n_q15 = 0, n_sin = 0;
+  uint32_t i, s;
+  for (s = 0; s <= 46u; s++) {
+    for (i = 0; i < 40000u + (uint32_t)(N_EDGES * 6); i++) {
+      int32_t x, k;
+      double ref, e;
+      if (i < (uint32_t)(N_EDGES * 6)) {
+        static const int32_t ks[6] = {-32767, -16384, -1, 1, 16384, 32767};
+        x = k_edges[i % (uint32_t)N_EDGES];
+        k = ks[i / (uint32_t)N_EDGES];
+      } else {
+        x = rng_i32_logmag();
+        k = (int32_t)(rng_next() >> 48) % 32768; /* -32767..32767 after the sign below */
+        if (rng_next() & 1u) k = -k;
+      }
+      ref = clip_to_i32(ldexp((double)x * (double)k, -(int)s));
+      e = fabs((double)vsv_q_mul_fast(x, k, s) - ref);
+      if (e > w_fast) w_fast = e;
+      n_fast++;
+      if (s == 0u) {
+        ref = clip_to_i32(ldexp((double)x * (double)k, -15));
+        e = fabs((double)vsv_q_mul_q15(x, k) - ref);
+        if (e > w_q15) w_q15 = e;
+        n_q15++;
+      }
+    }
+  }
+  for (i = 0; i < (1u << 20); i++) {
+    int32_t x = sweep_point(i, 20);
+    double xr = ldexp((double)x, -31);
+    double e = fabs((double)vsv_q_sin_hpi_q15(x) - ldexp(sin(1.5707963267948966 * xr), 15));
+    if (e > w_sin15) w_sin15 = e;
+    if (xr != 0.0) {
+      e = fabs((double)vsv_q_sinc_hpi_q14(x) - ldexp(sin(1.5707963267948966 * xr) / xr, 14));
+      if (e > w_sinc) w_sinc = e;
+    }
+    n_sin++;
+  }
+  add_row("mul_fast", "vsv_q_mul_fast", "Qa x k16", "Q(a+k-s) s=0..46", "LSB", n_fast, w_fast, 1.0);
+  add_row("mul_q15", "vsv_q_mul_q15", "Qa x Q15", "Qa", "LSB", n_q15, w_q15, 1.0);
+  add_row("sin_hpi_q15", "vsv_q_sin_hpi_q15", "Q31 (x in [-1;1))", "Q15 sin(pi/2 x)", "1",
+          n_sin, w_sin15, ldexp(1.0, -15));
+  add_row("sinc_hpi_q14", "vsv_q_sinc_hpi_q14", "Q31 (x in [-1;1))", "Q14 sin(pi/2 x)/x", "1",
+          n_sin, w_sinc, ldexp(1.0, -14));
+}
+
 /* ---------------------------------------------------------------- signals */
 /* Quantisation of every signal of the scaling table: a value drawn uniformly over the
  * signal's documented range, rounded to its Q-format the way the converter does
@@ -390,6 +439,7 @@ static void build_table(void) {
   row_sin();
   row_gains();
   row_isqrt();
+  row_fast();
   row_signals();
 }
 

@@ -4,6 +4,8 @@
 /* The primitives rely on >> of a negative signed value being an arithmetic shift (GCC, Clang
  * and every ARM compiler define it so; C99 leaves it implementation-defined). */
 typedef char vsv_q_arith_shift_check[((-8 >> 1) == -4) ? 1 : -1];
+/* ... and on the modulo conversion of an out-of-range unsigned value to int32_t (vsv_q_add). */
+typedef char vsv_q_modulo_conv_check[((int32_t)(uint32_t)0xFFFFFFFFu == -1) ? 1 : -1];
 
 int32_t vsv_q_div(int32_t num, int32_t den, uint32_t shift) {
   uint64_t n_mag;
@@ -162,4 +164,28 @@ uint32_t vsv_q_isqrt64(uint64_t x) {
     bit >>= 2;
   }
   return (uint32_t)res;
+}
+
+/* sin(pi/2 x) = x * P(x^2), degree 7, Lawson-weighted least squares (minimax) on [0, 1]:
+ * 1.570791011032319, -0.6458928490925067, 0.07943434348195108, -0.004333094514953559;
+ * approximation error 5.9e-7. C0 in Q14 (it exceeds 1), the others in Q15. */
+#define VSV_Q_SIN15_C0_Q14 ((int32_t)25736)
+#define VSV_Q_SIN15_C1_Q15 ((int32_t)-21165)
+#define VSV_Q_SIN15_C2_Q15 ((int32_t)2603)
+#define VSV_Q_SIN15_C3_Q15 ((int32_t)-142)
+
+int32_t vsv_q_sinc_hpi_q14(int32_t x_q31) {
+  int32_t ax = vsv_q_abs(x_q31) >> 16; /* Q15, 0..32767 */
+  int32_t x2 = (ax * ax + (1 << 14)) >> 15;
+  int32_t p = VSV_Q_SIN15_C3_Q15;
+  p = VSV_Q_SIN15_C2_Q15 + ((p * x2 + (1 << 14)) >> 15);
+  p = VSV_Q_SIN15_C1_Q15 + ((p * x2 + (1 << 14)) >> 15);
+  return VSV_Q_SIN15_C0_Q14 + ((p * x2 + (1 << 15)) >> 16); /* Q14, in [1, pi/2] */
+}
+
+int32_t vsv_q_sin_hpi_q15(int32_t x_q31) {
+  int32_t ax = vsv_q_abs(x_q31) >> 16; /* Q15, 0..32767 */
+  int32_t r = (ax * vsv_q_sinc_hpi_q14(x_q31) + (1 << 13)) >> 14; /* Q15 */
+  if (r > 32767) r = 32767;
+  return (x_q31 < 0) ? -r : r;
 }

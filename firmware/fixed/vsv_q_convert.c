@@ -76,6 +76,32 @@ int32_t vsv_q_gain_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t
   return rc;
 }
 
+/* 16-bit-mantissa gain (the Cortex-M0+ fast path of vsv_q_gain_apply16): |k| <= 32767,
+ * rounded from the float's mantissa (relative error <= 2^-16). When the formats leave a shift
+ * outside [0, 46] for a 16-bit mantissa, the exact gain of vsv_q_gain_from_float is returned
+ * instead (it then takes the 64-bit path: correct, only slower). */
+int32_t vsv_q_gain16_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t *g) {
+  int e = 0;
+  float f;
+  int32_t k, s;
+  if (g == NULL) return VSV_E_NULL;
+  g->k = 0;
+  g->shift = 0u;
+  if (!isfinite(v)) return VSV_E_RANGE;
+  if (v == 0.0f) return VSV_OK;
+  f = frexpf(v, &e);                          /* 0.5 <= |f| < 1 */
+  k = (int32_t)lrintf(ldexpf(f, 15));         /* 16384..32768 in magnitude */
+  s = 15 - (int32_t)e + f_in - f_out;
+  if (k == 32768 || k == -32768) {
+    k /= 2;
+    s -= 1;
+  }
+  if (s < 0 || s > 46) return vsv_q_gain_from_float(v, f_in, f_out, g);
+  g->k = k;
+  g->shift = (uint8_t)s;
+  return VSV_OK;
+}
+
 /* ------------------------------------------------------------ configurations */
 #include "vsv/vsv_q_scaling.h"
 
@@ -85,6 +111,13 @@ int32_t vsv_q_gain_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t
     if (vsv_q_gain_from_float((v), (fi), (fo), (dst)) != VSV_OK) {   \
       return CFG_ERR(field);                                         \
     }                                                                \
+  } while (0)
+#define TRY_GAIN16(v, fi, fo, dst, field)                                       \
+  do {                                                                          \
+    if (vsv_q_gain16_from_float((v), (fi), (fo), (dst)) != VSV_OK ||            \
+        (dst)->k > 32767 || (dst)->k < -32767 || (dst)->shift > 46u) {          \
+      return CFG_ERR(field); /* the RC needs every gain on the 16-bit fast path */ \
+    }                                                                           \
   } while (0)
 #define TRY_SIG(v, frac, dst, field)                                 \
   do {                                                               \
@@ -306,58 +339,60 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   q->equal_areas = (f->S1_m2 == f->S2_m2) ? 1u : 0u;
   g0 = q->equal_areas ? f->kq_m3_rad / f->S1_m2 : f->kq_m3_rad * (a + b) / den0;
   r = q->equal_areas ? 0.0f : (f->S2_m2 - f->S1_m2) / den0;
-  TRY_GAIN(g0, WD, A, &q->g_acc, VSV_RC_F_KQ);
-  TRY_GAIN(1.0f / (f->mass_kg * g0), F, WD, &q->g_inv_mg, VSV_RC_F_KQ);
-  TRY_GAIN(r, Y, 28, &q->g_r, VSV_RC_F_S2);
+  TRY_GAIN16(g0, WD, A, &q->g_acc, VSV_RC_F_KQ);
+  TRY_GAIN16(1.0f / (f->mass_kg * g0), F, WD, &q->g_inv_mg, VSV_RC_F_KQ);
+  TRY_GAIN16(r, Y, 28, &q->g_r, VSV_RC_F_S2);
   TRY_SIG(f->stroke_m, Y, &q->stroke, VSV_RC_F_STROKE);
   TRY_SIG(f->load_f0_n, F, &q->f0, VSV_RC_F_LOAD_F0);
   TRY_SIG(f->load_y0_m, Y, &q->load_y0, VSV_RC_F_LOAD_Y0);
-  TRY_GAIN(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
-  TRY_GAIN(f->load_c_ns_m, V, F, &q->g_load_c, VSV_RC_F_LOAD_C);
+  TRY_GAIN16(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
+  TRY_GAIN16(f->load_c_ns_m, V, F, &q->g_load_c, VSV_RC_F_LOAD_C);
   c_kq_s = f->pump_torque_coupling * f->kq_m3_rad / s_bar;
-  TRY_GAIN(f->km_nm_v / f->Ja_kgm2, U, WD, &q->g_wdot_u, VSV_RC_F_KM);
-  TRY_GAIN(f->Bm_nms_rad / f->Ja_kgm2, W, WD, &q->g_wdot_w, VSV_RC_F_BM);
-  TRY_GAIN(c_kq_s / f->Ja_kgm2, F, WD, &q->g_wdot_x2, VSV_RC_F_COUPLING);
-  TRY_GAIN(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
-  TRY_GAIN(f->Bp_ns_m, V, F, &q->g_bp_v, VSV_RC_F_BP);
-  TRY_GAIN(f->mass_kg, Y, Z11, &q->m_y, VSV_RC_F_MASS);
-  TRY_GAIN(f->mass_kg, V, Z12, &q->m_v, VSV_RC_F_MASS);
+  TRY_GAIN16(f->km_nm_v / f->Ja_kgm2, U, WD, &q->g_wdot_u, VSV_RC_F_KM);
+  TRY_GAIN16(f->Bm_nms_rad / f->Ja_kgm2, W, WD, &q->g_wdot_w, VSV_RC_F_BM);
+  TRY_GAIN16(c_kq_s / f->Ja_kgm2, F, WD, &q->g_wdot_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
+  TRY_GAIN16(f->Bp_ns_m, V, F, &q->g_bp_v, VSV_RC_F_BP);
+  TRY_GAIN16(f->mass_kg, Y, Z11, &q->m_y, VSV_RC_F_MASS);
+  TRY_GAIN16(f->mass_kg, V, Z12, &q->m_v, VSV_RC_F_MASS);
   /* loop 1 */
-  TRY_GAIN(2.0f * p12 * rho1 / f->eps1, Z11, SG, &q->g_s1_x11, VSV_RC_F_EPS1);
-  TRY_GAIN(2.0f * p22 * rho1 / f->eps1, Z12, SG, &q->g_s1_x12, VSV_RC_F_EPS1);
+  TRY_GAIN16(2.0f * p12 * rho1 / f->eps1, Z11, SG, &q->g_s1_x11, VSV_RC_F_EPS1);
+  TRY_GAIN16(2.0f * p22 * rho1 / f->eps1, Z12, SG, &q->g_s1_x12, VSV_RC_F_EPS1);
   TRY_SIG(rho1, F, &q->rho1, VSV_RC_F_EPS1);
-  TRY_GAIN(-2.0f * f->beta1 * p12, Z11, F, &q->g_u21_x11, VSV_RC_F_BETA1);
-  TRY_GAIN(-2.0f * f->beta1 * p22, Z12, F, &q->g_u21_x12, VSV_RC_F_BETA1);
-  TRY_GAIN(f->k11, Z11, F, &q->g_k11_x11, VSV_RC_F_K11);
-  TRY_GAIN(f->k12, Z12, F, &q->g_k12_x12, VSV_RC_F_K12);
+  TRY_GAIN16(rho1, SG, F + 2, &q->g_rho1_s, VSV_RC_F_EPS1);
+  TRY_GAIN16(-2.0f * f->beta1 * p12, Z11, F, &q->g_u21_x11, VSV_RC_F_BETA1);
+  TRY_GAIN16(-2.0f * f->beta1 * p22, Z12, F, &q->g_u21_x12, VSV_RC_F_BETA1);
+  TRY_GAIN16(f->k11, Z11, F, &q->g_k11_x11, VSV_RC_F_K11);
+  TRY_GAIN16(f->k12, Z12, F, &q->g_k12_x12, VSV_RC_F_K12);
   /* u1' */
   ksl = rho1 * rho1 * (0.5f * 3.14159265358979f / f->eps1);
-  TRY_GAIN(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
-  TRY_GAIN(f->Bp_ns_m + f->load_c_ns_m, A, FD, &q->g_bpc_acc, VSV_RC_F_LOAD_C);
-  TRY_GAIN(f->load_k_n_m, V, FD, &q->g_k_v, VSV_RC_F_LOAD_K);
-  TRY_GAIN(f->k11, Z12, FD, &q->g_k11_x12, VSV_RC_F_K11);
-  TRY_GAIN(f->k12 * f->mass_kg, A, FD, &q->g_k12m_edd, VSV_RC_F_K12);
-  TRY_GAIN(2.0f * f->beta1 * p12, Z12, FD, &q->g_b1_x12, VSV_RC_F_BETA1);
-  TRY_GAIN(2.0f * f->beta1 * p22 * f->mass_kg, A, FD, &q->g_b1_edd, VSV_RC_F_BETA1);
-  TRY_GAIN(2.0f * p12 * ksl, Z12, FD, &q->g_sl_x12, VSV_RC_F_EPS1);
-  TRY_GAIN(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
-  TRY_GAIN(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
+  TRY_GAIN16(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
+  TRY_GAIN16(f->Bp_ns_m + f->load_c_ns_m, A, FD, &q->g_bpc_acc, VSV_RC_F_LOAD_C);
+  TRY_GAIN16(f->load_k_n_m, V, FD, &q->g_k_v, VSV_RC_F_LOAD_K);
+  TRY_GAIN16(f->k11, Z12, FD, &q->g_k11_x12, VSV_RC_F_K11);
+  TRY_GAIN16(f->k12 * f->mass_kg, A, FD, &q->g_k12m_edd, VSV_RC_F_K12);
+  TRY_GAIN16(2.0f * f->beta1 * p12, Z12, FD, &q->g_b1_x12, VSV_RC_F_BETA1);
+  TRY_GAIN16(2.0f * f->beta1 * p22 * f->mass_kg, A, FD, &q->g_b1_edd, VSV_RC_F_BETA1);
+  TRY_GAIN16(2.0f * p12 * ksl, Z12, FD, &q->g_sl_x12, VSV_RC_F_EPS1);
+  TRY_GAIN16(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
+  TRY_GAIN16(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
   /* loop 2 */
-  TRY_GAIN(2.0f * p2 * rho2 / f->eps2, F, SG, &q->g_s2_z2, VSV_RC_F_EPS2);
+  TRY_GAIN16(2.0f * p2 * rho2 / f->eps2, F, SG, &q->g_s2_z2, VSV_RC_F_EPS2);
   TRY_SIG(rho2, F, &q->rho2, VSV_RC_F_EPS2);
-  TRY_GAIN(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
+  TRY_GAIN16(rho2, SG, F + 2, &q->g_rho2_s, VSV_RC_F_EPS2);
+  TRY_GAIN16(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
   /* loop 3 */
-  TRY_GAIN(f->Bm_nms_rad / f->km_nm_v, W, U, &q->g_uk_w, VSV_RC_F_BM);
-  TRY_GAIN((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U, &q->g_uk_u2d,
+  TRY_GAIN16(f->Bm_nms_rad / f->km_nm_v, W, U, &q->g_uk_w, VSV_RC_F_BM);
+  TRY_GAIN16((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U, &q->g_uk_u2d,
            VSV_RC_F_JA);
-  TRY_GAIN(c_kq_s / f->km_nm_v, F, U, &q->g_uk_x2, VSV_RC_F_COUPLING);
-  TRY_GAIN(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U, &q->g_uk_z3, VSV_RC_F_K3);
+  TRY_GAIN16(c_kq_s / f->km_nm_v, F, U, &q->g_uk_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U, &q->g_uk_z3, VSV_RC_F_K3);
   TRY_SIG(f->dTb_max_nm / f->km_nm_v / (1.0f - rhoE3), U, &q->rho3_0, VSV_RC_F_DTB);
-  TRY_GAIN(rhoE3 / (1.0f - rhoE3), U, U, &q->g_rho3_u, VSV_RC_F_DKM);
-  TRY_GAIN(b3 * 2.0f * p3 / f->eps3, W, RV, &q->g_t3_z3, VSV_RC_F_EPS3);
+  TRY_GAIN16(rhoE3 / (1.0f - rhoE3), U, U, &q->g_rho3_u, VSV_RC_F_DKM);
+  TRY_GAIN16(b3 * 2.0f * p3 / f->eps3, W, RV, &q->g_t3_z3, VSV_RC_F_EPS3);
   TRY_SIG(f->u_max_v, U, &q->u_max, VSV_RC_F_UMAX);
-  TRY_GAIN(b3, U, WD, &q->g_b3_du, VSV_RC_F_KM);
-  TRY_GAIN(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);
-  TRY_GAIN(f->tick_s * f->load_est_w_rad_s, F, F, &q->g_twl, VSV_RC_F_WL);
+  TRY_GAIN16(b3, U, WD, &q->g_b3_du, VSV_RC_F_KM);
+  TRY_GAIN16(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);
+  TRY_GAIN16(f->tick_s * f->load_est_w_rad_s, F, F, &q->g_twl, VSV_RC_F_WL);
   return VSV_OK;
 }

@@ -13,7 +13,9 @@
 
 static int gain_ok(vsv_q_gain_t g) { return (g.shift <= 62u) ? 1 : 0; }
 static int gain_pos(vsv_q_gain_t g) { return (g.k > 0 && g.shift <= 62u) ? 1 : 0; }
-static int32_t ap(vsv_q_gain_t g, int32_t x) { return vsv_q_gain_apply(g, x); }
+/* Every RC gain is a 16-bit-mantissa gain with shift <= 46 (checked by init): the fast path. */
+static int32_t ap(vsv_q_gain_t g, int32_t x) { return vsv_q_mul_fast(x, g.k, g.shift); }
+static int fast_ok(vsv_q_gain_t g) { return (g.k >= -32767 && g.k <= 32767 && g.shift <= 46u) ? 1 : 0; }
 static int32_t add3(int32_t a, int32_t b, int32_t c) { return vsv_q_add(vsv_q_add(a, b), c); }
 
 int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
@@ -57,6 +59,21 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (cfg->u_max <= 0) return CFG_ERR(VSV_RC_F_UMAX);
   if (!gain_pos(cfg->g_t_u2d) || !gain_pos(cfg->g_half_t_u1d)) return CFG_ERR(VSV_RC_F_TICK);
   if (!gain_pos(cfg->g_twl)) return CFG_ERR(VSV_RC_F_WL);
+  {
+    const vsv_q_gain_t all[] = {
+        cfg->g_acc, cfg->g_inv_mg, cfg->g_r, cfg->g_load_k, cfg->g_load_c, cfg->g_wdot_u,
+        cfg->g_wdot_w, cfg->g_wdot_x2, cfg->g_m_acc, cfg->g_bp_v, cfg->m_y, cfg->m_v,
+        cfg->g_s1_x11, cfg->g_s1_x12, cfg->g_rho1_s, cfg->g_u21_x11, cfg->g_u21_x12,
+        cfg->g_k11_x11, cfg->g_k12_x12, cfg->g_jerk, cfg->g_bpc_acc, cfg->g_k_v, cfg->g_k11_x12,
+        cfg->g_k12m_edd, cfg->g_b1_x12, cfg->g_b1_edd, cfg->g_sl_x12, cfg->g_sl_edd,
+        cfg->g_half_t_u1d, cfg->g_s2_z2, cfg->g_rho2_s, cfg->g_u22_z2, cfg->g_uk_w,
+        cfg->g_uk_u2d, cfg->g_uk_x2, cfg->g_uk_z3, cfg->g_rho3_u, cfg->g_t3_z3, cfg->g_b3_du,
+        cfg->g_t_u2d, cfg->g_twl};
+    uint32_t i;
+    for (i = 0u; i < (uint32_t)(sizeof all / sizeof all[0]); i++) {
+      if (!fast_ok(all[i])) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
+    }
+  }
   st->u2 = 0;
   st->dhat = 0;
   st->u_prev = 0;
@@ -66,24 +83,27 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   return VSV_OK;
 }
 
-/* B(sigma) rho: -rho sign(sigma) outside the layer, -rho sin(pi sigma / 2) inside; *cos_out
- * = cos(pi sigma / 2) inside (Q31), 0 outside (for the layer's slope in u1'). */
-static int32_t boundary(int32_t sigma, int32_t rho, int32_t *cos_out) {
+/* B(sigma) rho: -rho sign(sigma) outside the layer, -rho sin(pi sigma / 2) inside.
+ * rho_sigma = rho sigma in Q(F+2) (F: rho's format) when rho is a constant (loops 1, 2: a
+ * 16-bit gain on the full 32-bit sigma, so a small sigma keeps its resolution), computed as
+ * rho sigma = (rho sigma) P(sigma^2) with P = sin(pi/2 s)/s in Q14; for a signal rho
+ * (loop 3) pass rho_sigma = 0 and use_q15 = 1: rho sin15(sigma) (absolute error ~3e-5 rho,
+ * which goes straight to the voltage there, nothing amplifies it). */
+static int32_t boundary(int32_t sigma, int32_t rho, int32_t rho_sigma, int use_q15) {
+  int32_t x;
+  if (sigma > SIGMA_ONE) return vsv_q_neg(rho);
+  if (sigma < -SIGMA_ONE) return rho;
+  x = vsv_q_shl(sigma, 31u - VSV_QF_SIGMA);
+  if (use_q15) return vsv_q_neg(vsv_q_mul_q15(rho, vsv_q_sin_hpi_q15(x)));
+  return vsv_q_neg(vsv_q_mul_fast(rho_sigma, vsv_q_sinc_hpi_q14(x), 16u));
+}
+
+/* cos(pi s / 2) = sin(pi/2 (1 - |s|)) inside the layer (Q15), 0 outside */
+static int32_t boundary_cos(int32_t sigma) {
   int64_t c;
-  if (sigma > SIGMA_ONE) {
-    if (cos_out != NULL) *cos_out = 0;
-    return vsv_q_neg(rho);
-  }
-  if (sigma < -SIGMA_ONE) {
-    if (cos_out != NULL) *cos_out = 0;
-    return rho;
-  }
-  if (cos_out != NULL) {
-    /* cos(pi s/2) = sin(pi/2 (1 - |s|)), 1 - |s| in Q31 (clipped below 1) */
-    c = ((int64_t)1 << 31) - (int64_t)vsv_q_abs(sigma) * ((int64_t)1 << (31 - VSV_QF_SIGMA));
-    *cos_out = vsv_q_sin_hpi(vsv_q_sat64(c));
-  }
-  return vsv_q_neg(vsv_q31_mul(rho, vsv_q_sin_hpi(vsv_q_shl(sigma, 31u - VSV_QF_SIGMA))));
+  if (sigma > SIGMA_ONE || sigma < -SIGMA_ONE) return 0;
+  c = ((int64_t)1 << 31) - (int64_t)vsv_q_abs(sigma) * ((int64_t)1 << (31 - VSV_QF_SIGMA));
+  return vsv_q_sin_hpi_q15(vsv_q_sat64(c));
 }
 
 static int32_t is_sat(int32_t x) { return (x == INT32_MAX || x == INT32_MIN) ? 1 : 0; }
@@ -126,7 +146,8 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   x11 = ap(cfg->m_y, vsv_q_sub(in->y, in->ref.yd));
   x12 = ap(cfg->m_v, vsv_q_sub(in->ydot, in->ref.yd_dot));
   s1 = vsv_q_add(ap(cfg->g_s1_x11, x11), ap(cfg->g_s1_x12, x12));
-  u11 = boundary(s1, cfg->rho1, &cos1);
+  u11 = boundary(s1, cfg->rho1, ap(cfg->g_rho1_s, s1), 0);
+  cos1 = boundary_cos(s1);
   u21 = vsv_q_add(ap(cfg->g_u21_x11, x11), ap(cfg->g_u21_x12, x12));
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
    * part: feedforward m yd'' plus loop-1 feedback). In integers (M + A) - M == A exactly, so
@@ -139,7 +160,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* analytic u1' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
   edd = vsv_q_sub(a_model, in->ref.yd_ddot);
   t_b = vsv_q_add(ap(cfg->g_b1_x12, x12), ap(cfg->g_b1_edd, edd));    /* beta1 phi1' */
-  t_s = vsv_q31_mul(vsv_q_add(ap(cfg->g_sl_x12, x12), ap(cfg->g_sl_edd, edd)), cos1);
+  t_s = vsv_q_mul_q15(vsv_q_add(ap(cfg->g_sl_x12, x12), ap(cfg->g_sl_edd, edd)), cos1);
   a_dot = vsv_q_sub(ap(cfg->g_jerk, in->ref.yd_dddot), ap(cfg->g_k11_x12, x12));
   a_dot = add3(a_dot, vsv_q_neg(ap(cfg->g_k12m_edd, edd)), vsv_q_neg(vsv_q_add(t_s, t_b)));
   u1_dot = add3(ap(cfg->g_bpc_acc, a_model), ap(cfg->g_k_v, in->ydot), a_dot);
@@ -147,7 +168,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* ---- loop 2: force error -> rod-force target f2 -> virtual speed rate u2' ---- */
   z2 = vsv_q_sub(in->force, u1);
   s2 = ap(cfg->g_s2_z2, z2);
-  u12 = boundary(s2, cfg->rho2, NULL);
+  u12 = boundary(s2, cfg->rho2, ap(cfg->g_rho2_s, s2), 0);
   u22 = ap(cfg->g_u22_z2, z2);
   /* f2 = A + (T/2) A' + u12 + u22 (midpoint rule of the float law) */
   f2 = add3(aa, ap(cfg->g_half_t_u1d, a_dot), vsv_q_add(u12, u22));
@@ -161,7 +182,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
   t3 = ap(cfg->g_t3_z3, z3);
   s3 = vsv_q_mul(t3, rho3, (uint32_t)(23 + VSV_QF_VOLT_V - VSV_QF_SIGMA));
-  u13 = boundary(s3, rho3, NULL);
+  u13 = boundary(s3, rho3, 0, 1);
   u = vsv_q_add(u_known, u13);
   if (is_sat(u)) return VSV_E_RANGE;
 

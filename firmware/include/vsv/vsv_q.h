@@ -52,15 +52,22 @@ static inline int32_t vsv_q_sat64(int64_t x) {
 }
 
 /** Saturating addition a + b. Formats: a, b and the result share one Q-format.
- *  Exact when no saturation. Saturates: yes. */
+ *  Exact when no saturation. Saturates: yes. 32-bit only (the wrapped sum is formed in
+ *  unsigned arithmetic, where wrapping is defined, and overflow is detected from the signs:
+ *  ~6 instructions on Cortex-M0+, no 64-bit arithmetic). Converting the unsigned sum back to
+ *  int32_t relies on GCC/Clang's modulo conversion (implementation-defined in C99, 6.3.1.3). */
 static inline int32_t vsv_q_add(int32_t a, int32_t b) {
-  return vsv_q_sat64((int64_t)a + (int64_t)b);
+  int32_t r = (int32_t)((uint32_t)a + (uint32_t)b);
+  if (((a ^ r) & (b ^ r)) < 0) return (a < 0) ? INT32_MIN : INT32_MAX;
+  return r;
 }
 
 /** Saturating subtraction a - b. Formats: a, b and the result share one Q-format.
- *  Exact when no saturation. Saturates: yes. */
+ *  Exact when no saturation. Saturates: yes. 32-bit only, as vsv_q_add. */
 static inline int32_t vsv_q_sub(int32_t a, int32_t b) {
-  return vsv_q_sat64((int64_t)a - (int64_t)b);
+  int32_t r = (int32_t)((uint32_t)a - (uint32_t)b);
+  if (((a ^ b) & (a ^ r)) < 0) return (a < 0) ? INT32_MIN : INT32_MAX;
+  return r;
 }
 
 /** Saturating negation: -INT32_MIN gives INT32_MAX. Format unchanged. */
@@ -160,6 +167,79 @@ typedef struct {
 /** y = round(x * g.k / 2^g.shift), saturated (vsv_q_mul). Error <= 0.5 LSB of the output plus
  *  the gain's own representation error (relative <= 2^-30 for a normalised mantissa). */
 static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
+  return vsv_q_mul(x, g.k, g.shift);
+}
+
+/**
+ * FAST PATH for Cortex-M0+ (no 32x32->64 multiply): x * k / 2^s for a 16-bit gain mantissa.
+ * Formats: x any Q-format (32 bits), k a gain mantissa with |k| <= 32767, s in [0, 46].
+ * Two 32-bit MULS (x's halves times k), no 64-bit arithmetic, no libgcc call:
+ *   p = x k = (x >> 16) k 2^16 + (x & 0xffff) k (exact, 47 bits);
+ *   result = round(p / 2^s), round half up (error <= 0.5 LSB of the output).
+ * Overflow: none for s >= 16 (|p / 2^16| <= 2^30 + 2^15); for s < 16 the result SATURATES.
+ */
+static inline int32_t vsv_q_mul_fast(int32_t x, int32_t k, uint32_t s) {
+  int32_t hi = (x >> 16) * k;                             /* |.| <= 2^30 */
+  int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * k;      /* |.| < 2^31 */
+  int32_t q = hi + (lo >> 16);                            /* floor(p / 2^16) */
+  uint32_t f = (uint32_t)lo & 0xFFFFu;                    /* p mod 2^16 */
+  uint32_t n;
+  if (s == 16u) return q + (int32_t)((f + 0x8000u) >> 16);
+  if (s > 16u) {
+    /* floor((p + 2^(s-1)) / 2^s) == floor((q + 2^(s-17)) / 2^(s-16)) */
+    return (q + ((int32_t)1 << (s - 17u))) >> (s - 16u);
+  }
+  /* s < 16: q 2^n + round(f / 2^s), n = 16 - s, saturating */
+  n = 16u - s;
+  if (q < (INT32_MIN >> n)) return INT32_MIN;
+  if (q >= (INT32_MAX >> n)) { /* rare: decide exactly in 64 bits */
+    return vsv_q_sat64((int64_t)q * ((int64_t)1 << n) +
+                       (int64_t)((s == 0u) ? f : ((f + (1u << (s - 1u))) >> s)));
+  }
+  return q * ((int32_t)1 << n) +
+         (int32_t)((s == 0u) ? f : ((f + (1u << (s - 1u))) >> s));
+}
+
+/**
+ * x * w / 2^15 for a Q15 factor w (|w| <= 32767, e.g. a vsv_q_sin_hpi_q15 value), rounding
+ * half up, SATURATING (|x w / 2^15| may exceed 2^31 only for |x| near 2^31). Two MULS.
+ */
+static inline int32_t vsv_q_mul_q15(int32_t x, int32_t w) {
+  int32_t hi = (x >> 16) * w;
+  int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * w;
+  int32_t q = hi + (lo >> 16);                            /* floor(x w / 2^16) */
+  int32_t r = (int32_t)((((uint32_t)lo & 0xFFFFu) + 0x4000u) >> 15); /* 0..2 */
+  if (q > (INT32_MAX - 2) / 2) return INT32_MAX;
+  if (q < INT32_MIN / 2) return INT32_MIN;
+  return 2 * q + r;
+}
+
+/**
+ * sin(pi/2 * x) for x in Q31 (only its top 16 bits are used), result in Q15, in
+ * [-32767, 32767]. Odd minimax polynomial of degree 7 (approximation error 5.9e-7 = 0.02 LSB of
+ * Q15), Horner with 16x16 -> 32 MULS only (5 multiplies, no 64-bit arithmetic): the fast
+ * boundary-layer sine of the RC law on Cortex-M0+. Max error vs double: precision table
+ * (~1-2 LSB of Q15, ~4e-5). Odd: f(-x) == -f(x) for x != INT32_MIN. Saturates: yes.
+ */
+int32_t vsv_q_sin_hpi_q15(int32_t x_q31);
+
+/**
+ * sin(pi/2 x) / x for x in Q31 (top 16 bits used), result in Q14, in [16384, 25736]
+ * (= [1, pi/2]): the even factor P(x^2) of vsv_q_sin_hpi_q15. With it, r sin(pi/2 x) =
+ * (r x) P(x^2) keeps the full 32-bit resolution of a small x (r x by vsv_q_gain_apply16), where
+ * vsv_q_sin_hpi_q15(x) alone would quantise x to 16 bits. 16x16 MULS only.
+ */
+int32_t vsv_q_sinc_hpi_q14(int32_t x_q31);
+
+/**
+ * Gain application with the fast path: vsv_q_mul_fast when the mantissa has 16 bits
+ * (|k| <= 32767) and shift <= 46 (the converter's gains, vsv_q_convert.h), else the exact
+ * 64-bit vsv_q_mul. Result: round(x k / 2^shift), error <= 0.5 LSB, saturating.
+ */
+static inline int32_t vsv_q_gain_apply16(vsv_q_gain_t g, int32_t x) {
+  if (g.k >= -32767 && g.k <= 32767 && g.shift <= 46u) {
+    return vsv_q_mul_fast(x, g.k, g.shift);
+  }
   return vsv_q_mul(x, g.k, g.shift);
 }
 

@@ -33,6 +33,11 @@ float vsv_q_to_float(int32_t raw, int32_t frac);
  *  input of 1 LSB). A gain too small for the formats (shift > 62) loses mantissa bits. */
 int32_t vsv_q_gain_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t *g);
 
+/** Gain with a 16-bit mantissa (|k| <= 32767, relative error <= 2^-16) for the Cortex-M0+
+ *  fast path vsv_q_gain_apply16 (two MULS instead of a 64-bit multiply); falls back to the
+ *  exact gain when the formats put the shift outside [0, 46]. Used for the RC law's gains. */
+int32_t vsv_q_gain16_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain_t *g);
+
 /** Physical gain (value = k 2^-shift, no format folded in) from a float; VSV_E_RANGE if v is
  *  not finite or |v| >= 2^31. */
 int32_t vsv_q_gain_phys_from_float(float v, vsv_q_gain_t *g);

@@ -80,6 +80,7 @@ typedef struct {
   vsv_q_gain_t g_s1_x11;      /**< 2 p12 rho1/eps1: Q27 -> sigma Q28 */
   vsv_q_gain_t g_s1_x12;      /**< 2 p22 rho1/eps1: Q25 -> Q28 */
   int32_t rho1;               /**< Q19.12 N */
+  vsv_q_gain_t g_rho1_s;      /**< rho1: sigma Q28 -> rho1 sigma Q17.14 N (boundary layer) */
   vsv_q_gain_t g_u21_x11;     /**< -2 beta1 p12: Q27 -> Q12 */
   vsv_q_gain_t g_u21_x12;     /**< -2 beta1 p22: Q25 -> Q12 */
   vsv_q_gain_t g_k11_x11;     /**< k11: Q27 -> Q12 */
@@ -98,6 +99,7 @@ typedef struct {
   /* loop 2 */
   vsv_q_gain_t g_s2_z2;       /**< 2 p2 rho2/eps2: Q12 -> Q28 */
   int32_t rho2;               /**< Q19.12 N */
+  vsv_q_gain_t g_rho2_s;      /**< rho2: sigma Q28 -> rho2 sigma Q17.14 N (boundary layer) */
   vsv_q_gain_t g_u22_z2;      /**< -2 beta2 p2: Q12 -> Q12 */
   /* loop 3 */
   vsv_q_gain_t g_uk_w;        /**< Bm/km: w Q19 -> Q17 V */
