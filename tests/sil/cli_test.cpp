@@ -78,6 +78,9 @@ TEST(SilCli, BadArgumentsNameTheFlag) {
   expect_bad("run --controller hti --scenario nominal --set no_such_key=1" + out, "no_such_key");
   expect_bad("run --controller hti --scenario nominal --set plant.m_kg=abc" + out, "m_kg");
   expect_bad("run --controller hti --scenario nominal --set sil.error_bound_m=0" + out, "error_bound_m");
+  expect_bad("run --controller hti --scenario nominal --demand 0.1" + out, "--demand");
+  expect_bad("run --controller hti --scenario nominal --demand 0.5:0.001,0.2:0.002" + out, "--demand");
+  expect_bad("run --controller hti --scenario nominal --demand 0.1:0.5" + out, "--demand");
   expect_bad("compare --tick-us 5" + out, "--tick-us");
   expect_bad("compare --tick-us 1000", "--out");
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,35 @@ TEST(SilRun, FramesPathMatchesDirectPathWithinQuantisation) {
     EXPECT_NEAR(rf.metrics->itse / rd.metrics->itse, 1.0, 0.01) << ctl;
     EXPECT_FALSE(fs::exists(fs::path(d.out_dir) / "bus.log")) << "direct path has no bus";
   }
+}
+
+TEST(SilRun, SetPointSequenceReachesEveryDemandAndSettlesOnTheLast) {
+  RunSpec s = spec("smc", "nominal", scratch("sequence"));
+  s.duration_s = 1.5;
+  s.demand = "0.1:0.004,0.6:-0.002,1.0:0.001";
+  const RunResult r = vsv::sil::run_sil(s);
+  ASSERT_EQ(r.verdict, Verdict::ok) << r.reason;
+  const double y0 = r.samples.front().y_m;
+  // The demand the controller holds follows the script at its ticks (through FADEC_DMD).
+  auto demand_at = [&](double t) {
+    for (const auto& x : r.samples) {
+      if (x.t_s >= t - 1e-9) return x.demand_m;
+    }
+    return r.samples.back().demand_m;
+  };
+  EXPECT_NEAR(demand_at(0.05), y0, 1e-7);
+  EXPECT_NEAR(demand_at(0.3), y0 + 0.004, 1e-7);
+  EXPECT_NEAR(demand_at(0.8), y0 - 0.002, 1e-7);
+  EXPECT_NEAR(demand_at(1.2), y0 + 0.001, 1e-7);
+  // The rod follows each set-point (SMC's standing error is tens of um).
+  for (const double t : {0.55, 0.95, 1.5}) {
+    const auto it = std::find_if(r.samples.begin(), r.samples.end(),
+                                 [&](const vsv::sil::MetricSample& x) { return x.t_s >= t - 1e-9; });
+    ASSERT_NE(it, r.samples.end());
+    EXPECT_NEAR(it->y_m, it->demand_m, 1e-4) << "t = " << t;
+  }
+  ASSERT_TRUE(r.metrics && r.metrics->settling_s);  // from the last change, 1.0 s
+  EXPECT_LT(*r.metrics->settling_s, 0.5);
 }
 
 TEST(SilRun, PaperLiteralPlantStopsWithAVerdictAndNoNaN) {

@@ -43,6 +43,9 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
   cmd_run->add_option("--set", run.sets,
                       "Override key=value: plant.K, scenario.K, controller.K, sil.K or a bare K "
                       "found in exactly one namespace");
+  cmd_run->add_option("--demand", run.demand,
+                      "FADEC set-points T:OFFSET[,T:OFFSET...] (s : m from the initial position); "
+                      "default one step sil.demand_step_m at sil.demand_step_t_s");
   cmd_run->add_option("--path", run_path, "Data path: frames (CAN codec + node + bus) or direct")
       ->check(CLI::IsMember({"frames", "direct"}))
       ->capture_default_str();
@@ -64,6 +67,7 @@ int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err) {
   auto* cdur = cmd_cmp->add_option("--duration", cmp_duration, "Run length [s]")
                    ->check(CLI::Range(1e-3, 600.0));
   cmd_cmp->add_option("--set", cmp.sets, "Override key=value (as for run), applied to every run");
+  cmd_cmp->add_option("--demand", cmp.demand, "FADEC set-points (as for run)");
   cmd_cmp->add_option("--path", cmp_path, "frames or direct")
       ->check(CLI::IsMember({"frames", "direct"}))
       ->capture_default_str();

@@ -86,6 +86,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
       rs.tick_us = spec.tick_us;
       rs.duration_s = spec.duration_s;
       rs.sets = spec.sets;
+      rs.demand = spec.demand;
       rs.path = spec.path;
       rs.out_dir = (fs::path(spec.out_dir) / (ctl + "_" + scn)).string();
       CompareEntry e{ctl, scn, RunResult{}};
@@ -99,7 +100,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
         e.result.controller = ctl;
         e.result.scenario_name = scn;
         e.result.plant_name = spec.plant;
-        e.result.tick_s = static_cast<double>(spec.tick_us) * 1e-6;
+        e.result.tick_s = static_cast<double>(spec.tick_us) / 1e6;
       }
       e.result.samples.clear();
       e.result.samples.shrink_to_fit();
@@ -109,7 +110,7 @@ std::vector<CompareEntry> run_compare(const CompareSpec& spec, std::ostream& tab
 
   // compare.json
   nlohmann::ordered_json j;
-  const double tick_s = static_cast<double>(spec.tick_us) * 1e-6;
+  const double tick_s = static_cast<double>(spec.tick_us) / 1e6;
   j["tick_s"] = tick_s;
   j["plant"] = entries.empty() ? spec.plant : entries.front().result.plant_name;
   j["path"] = to_string(spec.path);

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -171,7 +172,14 @@ nlohmann::ordered_json result_json(const RunResult& r, const RunSpec& spec, cons
   j["duration_s"] = r.duration_s;
   j["m_kg"] = ctx.m_kg;
   j["y0_m"] = ctx.y0_m;
-  j["demand"] = {{"step_m", ctx.sil.demand_step_m}, {"step_t_s", ctx.sil.demand_step_t_s}};
+  nlohmann::ordered_json prof = nlohmann::ordered_json::array();
+  for (const auto& p : ctx.profile) {
+    prof.push_back({{"t_s", static_cast<double>(p.first * static_cast<std::uint64_t>(spec.tick_us)) / 1e6},
+                    {"demand_m", p.second}});
+  }
+  j["demand"] = {{"spec", spec.demand.empty() ? std::string("sil.demand_step_m at sil.demand_step_t_s")
+                                              : spec.demand},
+                 {"setpoints", prof}};
   j["error_bound_m"] = ctx.sil.error_bound_m;
   j["error"] = "e = y - yd [m] (x11 = m e); integrals over the run, trapezoidal rule";
   j["metrics"] = metrics_to_json(r.metrics);
@@ -231,7 +239,7 @@ RunResult run_sil(const RunSpec& spec) {
   ctx.sil = sets.sil;
   res.plant_name = pp.name;
   res.scenario_name = sp.name;
-  res.tick_s = static_cast<double>(spec.tick_us) * 1e-6;
+  res.tick_s = static_cast<double>(spec.tick_us) / 1e6;
   res.duration_s = spec.duration_s ? *spec.duration_s : ctx.sil.duration_s;
   if (res.duration_s * 1e6 < 2.0 * static_cast<double>(spec.tick_us)) {
     throw SilError("--duration: " + fmt_double(res.duration_s) + " s is shorter than two ticks");
@@ -243,11 +251,49 @@ RunResult run_sil(const RunSpec& spec) {
 
   plant::Simulator sim(pp, sp);
   ctx.y0_m = sim.state().y_m;
-  const double target = ctx.y0_m + ctx.sil.demand_step_m;
-  if (!(target >= 0.0 && target <= pp.l_m)) {
-    throw SilError("--set sil.demand_step_m: demand " + fmt_double(target) +
-                   " m is outside the stroke [0, " + fmt_double(pp.l_m) + "] m");
+  // The FADEC's script: (tick, absolute demand) pairs, ticks strictly increasing.
+  std::vector<std::pair<std::uint64_t, double>> profile;
+  auto tick_of = [&](double t_s) {
+    return static_cast<std::uint64_t>(std::llround(t_s * 1e6 / static_cast<double>(spec.tick_us)));
+  };
+  if (spec.demand.empty()) {
+    const double target = ctx.y0_m + ctx.sil.demand_step_m;
+    if (!(target >= 0.0 && target <= pp.l_m)) {
+      throw SilError("--set sil.demand_step_m: demand " + fmt_double(target) +
+                     " m is outside the stroke [0, " + fmt_double(pp.l_m) + "] m");
+    }
+    profile.emplace_back(tick_of(ctx.sil.demand_step_t_s), target);
+  } else {
+    std::size_t pos = 0;
+    while (pos <= spec.demand.size()) {
+      const std::size_t end = std::min(spec.demand.find(',', pos), spec.demand.size());
+      const std::string item = spec.demand.substr(pos, end - pos);
+      const std::size_t colon = item.find(':');
+      auto bad = [&](const std::string& why) {
+        return SilError("--demand '" + spec.demand + "': item '" + item + "': " + why);
+      };
+      if (colon == std::string::npos) throw bad("expected T:OFFSET (seconds:metres)");
+      char* e1 = nullptr;
+      char* e2 = nullptr;
+      const std::string ts = item.substr(0, colon), ds = item.substr(colon + 1);
+      const double t_s = std::strtod(ts.c_str(), &e1);
+      const double off = std::strtod(ds.c_str(), &e2);
+      if (ts.empty() || ds.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(t_s) ||
+          !std::isfinite(off)) {
+        throw bad("not two finite numbers");
+      }
+      if (t_s < 0.0 || t_s > 600.0) throw bad("time outside [0, 600] s");
+      const double target = ctx.y0_m + off;
+      if (!(target >= 0.0 && target <= pp.l_m)) {
+        throw bad("demand " + fmt_double(target) + " m outside the stroke [0, " + fmt_double(pp.l_m) + "] m");
+      }
+      const std::uint64_t k = tick_of(t_s);
+      if (!profile.empty() && k <= profile.back().first) throw bad("times must increase (by a tick at least)");
+      profile.emplace_back(k, target);
+      pos = end + 1;
+    }
   }
+  ctx.profile = profile;
 
   // Output files.
   fs::path out;
@@ -275,15 +321,16 @@ RunResult run_sil(const RunSpec& spec) {
   // The lockstep loop. t_k = k * tick exactly (integer microseconds).
   const std::uint64_t n_ticks =
       static_cast<std::uint64_t>(std::llround(res.duration_s * 1e6 / static_cast<double>(spec.tick_us)));
-  const std::uint64_t k_step =
-      static_cast<std::uint64_t>(std::llround(ctx.sil.demand_step_t_s * 1e6 / static_cast<double>(spec.tick_us)));
   auto t_of = [&](std::uint64_t k) {
-    return static_cast<double>(k * static_cast<std::uint64_t>(spec.tick_us)) * 1e-6;
+    return static_cast<double>(k * static_cast<std::uint64_t>(spec.tick_us)) / 1e6;  // exact decimal
   };
   res.samples.reserve(n_ticks + 1);
   for (std::uint64_t k = 0; k <= n_ticks; ++k) {
     const double t = t_of(k);
-    const double demand = k >= k_step ? target : ctx.y0_m;
+    double demand = ctx.y0_m;
+    for (const auto& p : profile) {
+      if (k >= p.first) demand = p.second;
+    }
     link->fadec(k, demand, true);
     const plant::Sensors s = sim.sensors();
     const TickAnswer a = link->exchange(k, s);

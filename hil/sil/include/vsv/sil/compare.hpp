@@ -16,6 +16,7 @@ struct CompareSpec {
   std::string controller_params = "default";
   std::string params_dir;
   std::vector<std::string> sets;
+  std::string demand;  ///< as RunSpec::demand
   LinkPath path = LinkPath::frames;
   std::optional<double> duration_s;
   std::string out_dir;  ///< compare.json here; each run's outputs in <out>/<controller>_<scenario>/

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsv/plant/params.hpp"
@@ -19,6 +20,7 @@ struct RunContext {
   std::int64_t tick_us = 1000;
   std::string params_dir;
   std::string bus_log_path;  ///< empty: no log
+  std::vector<std::pair<std::uint64_t, double>> profile;  ///< FADEC script: (tick, demand [m])
 };
 
 /// Throws SilError / vsv::ParamError for a bad controller file or override.

@@ -52,6 +52,10 @@ struct RunSpec {
   std::int64_t tick_us = 1000;
   std::optional<double> duration_s;   ///< empty: sil.duration_s
   std::vector<std::string> sets;      ///< "key=value" overrides (see resolve in docs/sil.md)
+  /// FADEC set-point sequence "T:OFFSET[,T:OFFSET...]" (seconds : metres from the initial
+  /// position, times strictly increasing); empty: one step sil.demand_step_m at
+  /// sil.demand_step_t_s.
+  std::string demand;
   LinkPath path = LinkPath::frames;
   std::string out_dir;                ///< trace.csv, metrics.json, bus.log go here; empty: none
 };
