@@ -13,6 +13,16 @@
 #include "vsv/sil/compare.hpp"
 
 namespace fs = std::filesystem;
+
+// Scratch files of this process are removed when the tests end.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("vsv_sil_compare_" + std::to_string(::getpid())), ec);
+  }
+};
+const auto* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 using vsv::sil::CompareEntry;
 using vsv::sil::Metrics;
 using vsv::sil::Verdict;

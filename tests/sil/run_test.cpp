@@ -12,6 +12,16 @@
 #include "vsv/sil/run.hpp"
 
 namespace fs = std::filesystem;
+
+// Scratch files of this process are removed when the tests end.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("vsv_sil_test_" + std::to_string(::getpid())), ec);
+  }
+};
+const auto* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 using vsv::sil::LinkPath;
 using vsv::sil::RunResult;
 using vsv::sil::RunSpec;
