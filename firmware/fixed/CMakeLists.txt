@@ -2,7 +2,7 @@
 # file of vsv_law_q (checked by tests/fixed, test fixed_no_float). See docs/fixed-point.md.
 include(CheckCCompilerFlag)
 
-set(VSV_LAW_Q_SOURCES vsv_q.c)
+set(VSV_LAW_Q_SOURCES vsv_q.c vsv_q_f32.c)
 foreach(src vsv_baselines_q.c vsv_ref_q.c vsv_vel_est_q.c vsv_rc_q.c vsv_controller_q.c)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     list(APPEND VSV_LAW_Q_SOURCES ${src})

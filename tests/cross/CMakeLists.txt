@@ -15,7 +15,8 @@ set(py ${VSV_VENV_PYTHON})
 
 if(NOT VSV_ARM_GCC_FOR_TESTS)
   foreach(t cross_budgets cross_startup cross_replay_cortex-m4f cross_replay_cortex-m0plus
-          cross_replay_negative_control)
+          cross_replay_negative_control cross_replay_q_cortex-m0plus
+          cross_replay_q_negative_control)
     add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} -E echo
              "SKIPPED: arm-none-eabi-gcc not found; install gcc-arm-none-eabi and libnewlib-arm-none-eabi (tools/bootstrap.sh)")
     set_tests_properties(${t} PROPERTIES LABELS cross SKIP_REGULAR_EXPRESSION "SKIPPED:")
@@ -118,4 +119,58 @@ if(have_host_bench)
                    --host $<TARGET_FILE:vsv_bench_host> -n 60 --perturb-row 40)
   set_tests_properties(cross_replay_negative_control PROPERTIES LABELS cross
                        FIXTURES_REQUIRED cross_cortex-m4f)
+endif()
+
+# --- Fixed-point controller (vsv_law_q) on the M0+ (issue 4: "the same for the fixed-point build
+# on M0+ against its host build"). Host side: vsv_bench_q_host, the bench_q sources built for the
+# host with the configuration converted at run time (VSV_BENCH_Q_CONVERT); MCU side:
+# vsv_bench_q_g0b1.elf with the generated const tables (g0b1/vsv_mcu_q_config_gen.h).
+#   cross_mcu_q_config_current      the generated tables are current
+#   cross_mcu_q_config_matches      the compiled tables equal the converter, field by field
+#   cross_replay_q_cortex-m0plus    2000 synthetic + edge rows, RC/SMC/HTI, bit for bit
+#   cross_replay_q_sil_trace_cortex-m0plus   the recorded SIL trace (whole 0.6 s) + edge rows
+#   cross_replay_q_negative_control an 8-ulp change of one input must be reported
+if(TARGET vsv_law_q_convert)
+  set(q_incs ${port}/bench ${port}/common ${port}/g0b1)
+  add_executable(vsv_mcu_q_config_gen ${src}/tools/mcu/gen_mcu_q_config.c)
+  target_include_directories(vsv_mcu_q_config_gen PRIVATE ${q_incs})
+  target_link_libraries(vsv_mcu_q_config_gen PRIVATE vsv_law_q_convert)
+  vsv_firmware_flags(vsv_mcu_q_config_gen)
+  add_executable(vsv_mcu_q_config_check ${src}/tools/mcu/gen_mcu_q_config.c)
+  target_include_directories(vsv_mcu_q_config_check PRIVATE ${q_incs})
+  target_compile_definitions(vsv_mcu_q_config_check PRIVATE VSV_MCU_Q_CONFIG_CHECK=1)
+  target_link_libraries(vsv_mcu_q_config_check PRIVATE vsv_law_q_convert)
+  vsv_firmware_flags(vsv_mcu_q_config_check)
+  add_test(NAME cross_mcu_q_config_current
+           COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:vsv_mcu_q_config_gen>
+                   -DCHECKED_IN=${port}/g0b1/vsv_mcu_q_config_gen.h
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vsv_mcu_q_config_gen.h
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mcu_q_config_current.cmake)
+  add_test(NAME cross_mcu_q_config_matches COMMAND vsv_mcu_q_config_check check)
+  set_tests_properties(cross_mcu_q_config_current cross_mcu_q_config_matches PROPERTIES LABELS cross)
+
+  add_executable(vsv_bench_q_host vsv_bench_q_host.c ${port}/bench/vsv_bench_q.c)
+  target_include_directories(vsv_bench_q_host PRIVATE ${q_incs})
+  target_compile_definitions(vsv_bench_q_host PRIVATE VSV_BENCH_Q_CONVERT=1)
+  target_link_libraries(vsv_bench_q_host PRIVATE vsv_law_q_convert vsv_fw_headers)
+  vsv_firmware_flags(vsv_bench_q_host)
+
+  add_test(NAME cross_replay_q_cortex-m0plus
+           COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/cortex-m0plus --fixed
+                   --host $<TARGET_FILE:vsv_bench_q_host> -n 2000 --edge)
+  set_tests_properties(cross_replay_q_cortex-m0plus PROPERTIES LABELS cross
+                       FIXTURES_REQUIRED cross_cortex-m0plus TIMEOUT 900)
+  add_test(NAME cross_replay_q_negative_control
+           COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/cortex-m0plus --fixed
+                   --host $<TARGET_FILE:vsv_bench_q_host> -n 60 --perturb-row 40)
+  set_tests_properties(cross_replay_q_negative_control PROPERTIES LABELS cross
+                       FIXTURES_REQUIRED cross_cortex-m0plus)
+  if(TARGET vsv-sil)
+    add_test(NAME cross_replay_q_sil_trace_cortex-m0plus
+             COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/cortex-m0plus --fixed
+                     --host $<TARGET_FILE:vsv_bench_q_host>
+                     --inputs ${CMAKE_CURRENT_BINARY_DIR}/sil_rc_scenario1/trace.csv --edge)
+    set_tests_properties(cross_replay_q_sil_trace_cortex-m0plus PROPERTIES LABELS cross TIMEOUT 900
+                         FIXTURES_REQUIRED "cross_cortex-m0plus;cross_sil_trace")
+  endif()
 endif()

@@ -32,7 +32,7 @@ set_tests_properties(fixed_no_float fixed_no_float_detects_canary PROPERTIES LAB
 add_custom_target(vsv_fixed_objects ALL DEPENDS vsv_law_q vsv_fixed_float_canary)
 
 # --- unit tests of the primitives and the laws (GoogleTest).
-set(_fixed_srcs test_q_primitives.cpp)
+set(_fixed_srcs test_q_primitives.cpp test_q_f32.cpp)
 set(_fixed_libs vsv_law_q)
 foreach(src test_laws_q.cpp)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")

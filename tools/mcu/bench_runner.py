@@ -62,3 +62,55 @@ def run_node(emu: McuEmulator, law: str, inp: Inputs):
 def decode_out(b: bytes) -> dict:
     rc, status, u = struct.unpack_from("<iIf", b, 0)
     return {"rc": rc, "status": status, "u_v": u}
+
+
+# ---------------------------------------------------------------- fixed-point bench (M0+) ----
+# bench/vsv_bench_q.h on vsv_bench_q_<part>.elf: same input rows (binary32 bits), the outputs
+# have vsv_bench_out_t's size with the voltage as Q14.17. Laws without a fixed twin are absent.
+Q_LAWS = {"rc": 0, "smc": 2, "hti": 3}
+Q_LAW_FUNCS = {"rc": "vsv_rc_q_step", "smc": "vsv_smc_q_step", "hti": "vsv_hti_q_step"}
+Q_WATCH = ("vsv_controller_q_step", "vsv_ref_q_step", "vsv_vel_est_q_step")
+
+
+def run_law_q(emu: McuEmulator, law: str, inp: Inputs, watch_extra: tuple[str, ...] = ()):
+    """Fixed-point law path -> (outputs: list[bytes], counts: dict[name -> list per tick])."""
+    if law not in Q_LAWS:
+        raise EmuError(f"law '{law}' has no fixed-point twin (fixed laws: {', '.join(Q_LAWS)})")
+    emu.write(IN_ADDR, inp.packed(0))
+    rc = emu.call("vsv_bench_q_law_init", (Q_LAWS[law], IN_ADDR)).r0
+    if rc != 0:
+        raise EmuError(f"vsv_bench_q_law_init({law}) returned {rc - (1 << 32) if rc >> 31 else rc}: "
+                       f"the fixed-point bench config is invalid")
+    watch = Q_WATCH + (Q_LAW_FUNCS[law],) + watch_extra
+    outs, counts = [], {w: [] for w in watch}
+    counts["bench_total"] = []
+    for k in range(len(inp)):
+        emu.write(IN_ADDR, inp.packed(k))
+        r = emu.call("vsv_bench_q_law_step", (IN_ADDR, OUT_ADDR), watch=watch)
+        outs.append(emu.read(OUT_ADDR, OUT_SIZE))
+        counts["bench_total"].append(r.total)
+        for w in watch:
+            counts[w].append(sum(r.inclusive.get(w, [])))
+    return outs, counts
+
+
+def load_build_q(build_dir) -> dict:
+    """The fixed-point images of a cross build (vsv_mcu_build_q.json, g0b1/vsv_fixed.cmake)."""
+    import json
+    from pathlib import Path
+
+    from mcu_build import BuildError
+    p = Path(build_dir) / "vsv_mcu_build_q.json"
+    if not p.is_file():
+        raise BuildError(f"{p} not found: the fixed-point images exist for the cortex-m0plus preset "
+                         f"only (cmake --preset cortex-m0plus && cmake --build --preset cortex-m0plus)")
+    try:
+        data = json.loads(p.read_text())
+    except json.JSONDecodeError as e:
+        raise BuildError(f"{p}: not valid JSON ({e})") from None
+    if not data.get("bench_q_elf"):
+        raise BuildError(f"{build_dir}: no fixed-point bench image (vsv_law_q missing from the build)")
+    if not Path(data["bench_q_elf"]).is_file():
+        raise BuildError(f"{data['bench_q_elf']} not found: build the preset")
+    data["build_dir"] = str(build_dir)
+    return data

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runner import LAWS, OUT_SIZE, run_law, run_node  # noqa: E402
+from bench_runner import LAWS, OUT_SIZE, Q_LAWS, load_build_q, run_law, run_law_q, run_node  # noqa: E402
 from emu import EmuError, McuEmulator  # noqa: E402
 from elf32 import ElfError  # noqa: E402
 from inputs import InputError, load, with_edge_cases  # noqa: E402
@@ -49,8 +49,15 @@ def first_diff_field(a: bytes, b: bytes) -> str:
     return "tx_data"
 
 
-def run_host(host: str, path: str, law: str, inp_file: Path, out_file: Path) -> list[bytes]:
-    p = subprocess.run([host, path, str(LAWS[law]), str(inp_file), str(out_file)],
+def describe_q(b: bytes) -> str:
+    rc, status, u = struct.unpack_from("<iIi", b, 0)
+    ctrl = struct.unpack_from("<8i", b, 12)
+    return (f"rc={rc} status=0x{status:08x} u={u} (Q14.17, {u / 131072.0!r} V) "
+            f"out(u, status, yd, yd1, yd2, yd3, ydot_est, u_unsat)={list(ctrl)}")
+
+
+def run_host(host: str, path: str, law: str, inp_file: Path, out_file: Path, fixed: bool = False) -> list[bytes]:
+    p = subprocess.run([host, path, str((Q_LAWS if fixed else LAWS)[law]), str(inp_file), str(out_file)],
                        capture_output=True, text=True)
     if p.returncode != 0:
         raise BuildError(f"{host} {path} {law}: exit {p.returncode}: {p.stderr.strip()}")
@@ -93,7 +100,12 @@ def main(argv=None) -> int:
                     help="negative control: change y_m of this row by 8 ulp (xor of mantissa bit 3) on the "
                          "MCU side only; exit 0 only if every comparison then reports a mismatch "
                          "at that row or later (and none before)")
+    ap.add_argument("--fixed", action="store_true",
+                    help="the fixed-point controller (vsv_law_q): vsv_bench_q_<part>.elf vs the host "
+                         "vsv_bench_q_host; laws rc,smc,hti, law path")
     a = ap.parse_args(argv)
+    if a.fixed:
+        return main_fixed(a)
     try:
         info = load_build(a.build_dir)
         if not info["bench_elf"]:
@@ -158,6 +170,70 @@ def main(argv=None) -> int:
         return 0
     print(f"replay_check: {total} ticks bit-identical between host and {info['core']} "
           f"(inputs: {inp.source}; app: {info['app']})")
+    return 0
+
+
+def main_fixed(a) -> int:
+    """--fixed: the same comparison for the fixed-point bench (law path; no fixed node yet)."""
+    laws = [x for x in a.laws.split(",") if x] if a.laws != "rc,rc-literal,smc,hti" else list(Q_LAWS)
+    try:
+        info = load_build_q(a.build_dir)
+        if not Path(a.host).is_file():
+            raise BuildError(f"{a.host}: host fixed-point bench executable not found")
+        for x in laws:
+            if x not in Q_LAWS:
+                raise BuildError(f"law '{x}' has no fixed-point twin (fixed laws: {', '.join(Q_LAWS)})")
+        if [x for x in a.paths.split(",") if x] not in (["law"], ["law", "node"]):
+            raise BuildError(f"--paths {a.paths}: the fixed-point bench has the law path only")
+        inp = load(a.inputs, a.n)
+        if a.rows > 0:
+            inp = truncated(inp, a.rows)
+        if a.edge:
+            inp = with_edge_cases(inp)
+        total = 0
+        with tempfile.TemporaryDirectory() as td:
+            inp_file = Path(td) / "inputs.hex"
+            inp_file.write_text("".join(inp.hex_words(k) + "\n" for k in range(len(inp))))
+            for law in laws:
+                host_rows = run_host(a.host, "law", law, inp_file, Path(td) / f"q-{law}.hex", fixed=True)
+                emu = McuEmulator(info["bench_q_elf"], info["core"])
+                mcu_inp = perturbed(inp, a.perturb_row) if a.perturb_row >= 0 else inp
+                mcu_rows, _ = run_law_q(emu, law, mcu_inp)
+                if len(host_rows) != len(mcu_rows):
+                    print(f"{info['core']} fixed {law}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
+                    return 1
+                if a.perturb_row >= 0:
+                    diff = [k for k, (h, m) in enumerate(zip(host_rows, mcu_rows)) if h != m]
+                    if not diff or diff[0] < a.perturb_row:
+                        print(f"negative control FAILED: {info['core']} fixed {law}: an 8-ulp change of "
+                              f"row {a.perturb_row} gave first difference at {diff[:1] or 'none'}")
+                        return 1
+                    print(f"{info['core']:<14} fixed {law:<5} 8-ulp input change at row {a.perturb_row} "
+                          f"detected ({len(diff)} rows differ)")
+                    total += 1
+                    continue
+                for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
+                    if h != m:
+                        print(f"MISMATCH {info['core']} fixed {law} at row {k} (tick {int(inp.tick[k])}), "
+                              f"first differing field {first_diff_field(h, m)}:\n"
+                              f"  inputs: {inp.rows[k].tolist()}\n  host: {describe_q(h)}\n  mcu:  {describe_q(m)}")
+                        return 1
+                distinct = len(set(host_rows))
+                if distinct < 2:
+                    print(f"{info['core']} fixed {law}: outputs never change over {len(host_rows)} rows: "
+                          f"the comparison would prove nothing")
+                    return 1
+                print(f"{info['core']:<14} fixed {law:<5} {len(host_rows):>5} ticks identical "
+                      f"({distinct} distinct outputs)")
+                total += len(host_rows)
+    except (BuildError, ElfError, EmuError, InputError) as e:
+        print(f"replay_check: error: {e}", file=sys.stderr)
+        return 2
+    if a.perturb_row >= 0:
+        print(f"replay_check: negative control passed: {total} comparisons detected the change")
+        return 0
+    print(f"replay_check: {total} ticks bit-identical between the host fixed-point build and "
+          f"{info['core']} (vsv_bench_q; inputs: {inp.source})")
     return 0
 
 

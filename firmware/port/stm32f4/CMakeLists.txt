@@ -85,3 +85,8 @@ file(WRITE ${CMAKE_BINARY_DIR}/vsv_mcu_build.json
 "{\"core\": \"${VSV_MCU_CORE}\", \"part\": \"${part}\", \"app\": \"${VSV_MCU_APP}\",
  \"law_kind\": \"float\",
  \"fw_elf\": \"${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_${part}.elf\", \"bench_elf\": \"${bench_elf}\"}\n")
+
+# Fixed-point (vsv_law_q) images of the M0+ part: g0b1/vsv_fixed.cmake (owned with g0b1/).
+if(part STREQUAL "g0b1" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/g0b1/vsv_fixed.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/g0b1/vsv_fixed.cmake)
+endif()
