@@ -79,7 +79,7 @@ def run_law_q(emu: McuEmulator, law: str, inp: Inputs, watch_extra: tuple[str, .
     emu.write(IN_ADDR, inp.packed(0))
     rc = emu.call("vsv_bench_q_law_init", (Q_LAWS[law], IN_ADDR)).r0
     if rc != 0:
-        raise EmuError(f"vsv_bench_q_law_init({law}) returned {rc - (1 << 32) if rc >> 31 else rc}: "
+        raise EmuError(f"vsv_bench_q_law_init({law}) returned {rc}: "
                        f"the fixed-point bench config is invalid")
     watch = Q_WATCH + (Q_LAW_FUNCS[law],) + watch_extra
     outs, counts = [], {w: [] for w in watch}

@@ -40,6 +40,16 @@ def stats(xs: list[int]) -> tuple[int, int, int]:
     return int(a.min()), int(np.median(a)), int(a.max())
 
 
+def _main_fixed(a) -> int:
+    """--fixed: instructions per tick of the fixed-point controller (tools/mcu/count_fixed.py)."""
+    from count_fixed import main_fixed
+    try:
+        return main_fixed(a, load(a.inputs, a.n))
+    except (BuildError, ElfError, EmuError, InputError, ValueError) as e:
+        print(f"count_instructions: error: {e}", file=sys.stderr)
+        return 2
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("build_dirs", nargs="+")
@@ -47,7 +57,12 @@ def main(argv=None) -> int:
     ap.add_argument("-n", type=int, default=2000, help="rows to synthesise (default 2000)")
     ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
     ap.add_argument("--json")
+    ap.add_argument("--fixed", action="store_true",
+                    help="the fixed-point controller (vsv_law_q) on the M0+: vsv_bench_q_<part>.elf, "
+                         "laws rc,smc,hti (tools/mcu/count_fixed.py)")
     a = ap.parse_args(argv)
+    if a.fixed:
+        return _main_fixed(a)
     laws = [x for x in a.laws.split(",") if x]
     bad = [x for x in laws if x not in LAWS]
     if bad:

@@ -1,0 +1,119 @@
+"""Instructions per tick of the FIXED-POINT controller (vsv_law_q) on the emulated Cortex-M0+:
+the part of tools/mcu/count_instructions.py behind its --fixed flag.
+
+    .venv/bin/python tools/mcu/count_instructions.py build/cortex-m0plus --fixed
+        [--inputs trace.csv] [-n 2000] [--laws rc,smc,hti] [--json out.json] [--profile rc]
+
+Loads vsv_bench_q_<part>.elf (firmware/port/stm32f4/g0b1/vsv_fixed.cmake), replays the rows
+(binary32 inputs converted to Q outside the count) and counts inclusively per function:
+  controller step = vsv_controller_q_step (checks, estimator, reference, law, clip);
+  law only        = vsv_rc_q_step / vsv_smc_q_step / vsv_hti_q_step: the budget of issue 4
+                    (RC <= 1,000 instructions per tick on M0+) is printed for both;
+  reference, estimator = vsv_ref_q_step, vsv_vel_est_q_step inside the controller step.
+Tick 0 (the first step after init) is included; set_demand ticks are outside the counted
+function (the bench calls set_demand before the step). --profile LAW: exclusive attribution
+per function inside vsv_controller_q_step (median per tick). A benchmark: prints, never fails
+on a target; instructions are not cycles.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from unicorn import UC_HOOK_CODE
+
+from bench_runner import Q_LAW_FUNCS, Q_LAWS, load_build_q, run_law_q
+from emu import McuEmulator
+
+Q_TARGETS = {"rc": 1000}
+
+
+def _stats(xs):
+    a = np.array(xs)
+    return int(a.min()), int(np.median(a)), int(a.max())
+
+
+class _ExclusiveProfile:
+    """Exclusive instruction counts per function while vsv_controller_q_step is on the stack."""
+
+    def __init__(self, emu: McuEmulator):
+        self.emu = emu
+        self._funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
+        self._cache: dict[int, str] = {}
+        self.current: dict[str, int] = {}
+        self.ticks: list[dict[str, int]] = []
+        emu.uc.hook_add(UC_HOOK_CODE, self._on_code)
+
+    def _name(self, addr: int) -> str:
+        n = self._cache.get(addr)
+        if n is None:
+            n = next((name for base, size, name in self._funcs if base <= addr < base + size), "?")
+            self._cache[addr] = n
+        return n
+
+    def _on_code(self, uc, address, size, user_data):
+        if any(f[0] == "vsv_controller_q_step" for f in self.emu._frames):
+            n = self._name(address)
+            self.current[n] = self.current.get(n, 0) + 1
+
+
+def _profile(info: dict, law: str, inp) -> None:
+    emu = McuEmulator(info["bench_q_elf"], info["core"])
+    prof = _ExclusiveProfile(emu)
+    orig = emu.call
+
+    def call(func, args=(), watch=(), **kw):
+        prof.current = {}
+        r = orig(func, args, watch, **kw)
+        if func == "vsv_bench_q_law_step":
+            prof.ticks.append(prof.current)
+        return r
+
+    emu.call = call  # type: ignore[method-assign]
+    run_law_q(emu, law, inp)
+    ticks = prof.ticks
+    names = sorted({n for t in ticks for n in t})
+    rows = sorted(((n, int(np.median([t.get(n, 0) for t in ticks]))) for n in names), key=lambda r: -r[1])
+    total = int(np.median([sum(t.values()) for t in ticks]))
+    print(f"\n{info['core']} fixed {law}: median instructions per tick by function inside "
+          f"vsv_controller_q_step (exclusive), total {total}")
+    for n, v in rows:
+        if v:
+            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
+
+
+def main_fixed(a, inp) -> int:
+    """Called by count_instructions.main with the parsed args and the loaded inputs."""
+    laws = [x for x in a.laws.split(",") if x] if a.laws != "rc,rc-literal,smc,hti" else list(Q_LAWS)
+    bad = [x for x in laws if x not in Q_LAWS]
+    if bad:
+        raise ValueError(f"no fixed-point twin for {', '.join(bad)} (fixed laws: {', '.join(Q_LAWS)})")
+    results = []
+    infos = [load_build_q(bd) for bd in a.build_dirs]
+    for info in infos:
+        for law in laws:
+            emu = McuEmulator(info["bench_q_elf"], info["core"])
+            _, c = run_law_q(emu, law, inp)
+            for what, fn in (("controller step", "vsv_controller_q_step"), ("law only", Q_LAW_FUNCS[law]),
+                             ("  reference", "vsv_ref_q_step"), ("  estimator", "vsv_vel_est_q_step")):
+                results.append({"core": info["core"], "what": what, "law": law, "function": fn,
+                                "stats": _stats(c[fn]), "fixed": True})
+    print(f"inputs: {inp.source}, {len(inp)} ticks; fixed-point controller (vsv_law_q), "
+          f"bench image vsv_bench_q_<part>.elf")
+    hdr = f"{'core':<15}{'what':<17}{'law':<6}{'function':<24}{'min':>7}{'median':>8}{'max':>7}  target"
+    print(hdr)
+    print("-" * len(hdr))
+    for r in results:
+        t = Q_TARGETS.get(r["law"]) if r["what"] in ("controller step", "law only") else None
+        tgt = f"<= {t}: {'met' if r['stats'][2] <= t else 'NOT met'} (max)" if t else ""
+        mn, md, mx = r["stats"]
+        print(f"{r['core']:<15}{r['what']:<17}{r['law']:<6}{r['function']:<24}{mn:>7}{md:>8}{mx:>7}  {tgt}")
+    if a.profile:
+        if a.profile not in Q_LAWS:
+            raise ValueError(f"--profile {a.profile}: no fixed-point twin")
+        for info in infos:
+            _profile(info, a.profile, inp)
+    if a.json:
+        Path(a.json).write_text(json.dumps({"inputs": inp.source, "ticks": len(inp), "results": results}, indent=2))
+    return 0
