@@ -3,6 +3,7 @@
 #define VSV_RC_INTERNAL_H
 
 #include "vsv/vsv_rc.h"
+#include "law_util.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -22,6 +23,55 @@ float vsv_rc_dist_frac(const vsv_rc_config_t *c);
 void vsv_rc_diag_clear(vsv_rc_diag_t *d);
 /** Largest admissible loop-2 gain per tick (docs/control-law.md). */
 #define VSV_RC_G2_MAX 0.5f
+
+/* Per-tick helpers, inlined into the steps (a call costs more instructions than most of them;
+ * docs/mcu.md). They compute exactly what the public functions of vsv_rc_common.c compute
+ * (those call them), so inlining changes no bit. */
+#if defined(__GNUC__)
+#define VSV_RC_INLINE static inline __attribute__((always_inline))
+#else
+#define VSV_RC_INLINE static inline
+#endif
+
+/** Odd Taylor polynomial to x^11 of sin on [-pi/2, pi/2] (argument clamped). */
+VSV_RC_INLINE float vsv_rc_sin_inl(float x) {
+  float x2;
+  const float h = 0.5f * VSV_LAW_PI;
+  if (x > h) {
+    x = h;
+  } else if (x < -h) {
+    x = -h;
+  }
+  x2 = x * x;
+  /* Taylor to x^11: truncation < 6e-8 on [-pi/2, pi/2]. */
+  return x * (1.0f + x2 * (-1.0f / 6.0f +
+                           x2 * (1.0f / 120.0f +
+                                 x2 * (-1.0f / 5040.0f +
+                                       x2 * (1.0f / 362880.0f + x2 * (-1.0f / 39916800.0f))))));
+}
+
+/** vsv_rc_boundary. */
+VSV_RC_INLINE float vsv_rc_boundary_inl(float mu, float rho, float eps) {
+  if (mu > eps) {
+    return -rho;
+  }
+  if (mu < -eps) {
+    return rho;
+  }
+  return -rho * vsv_rc_sin_inl(0.5f * VSV_LAW_PI * mu / eps);
+}
+
+/** G(y) with the derived V0/S1, V0/S2 (same operations as vsv_rc_flow_gain). */
+VSV_RC_INLINE float vsv_rc_flow_gain_inl(const vsv_rc_config_t *c, const vsv_rc_derived_t *d,
+                                         float y_m) {
+  float y = vsv_clampf(y_m, 0.0f, c->stroke_m);
+  float l1 = c->beta_e_pa / (d->v0_s1_m + y);
+  float l2 = c->beta_e_pa / (d->v0_s2_m + (c->stroke_m - y));
+  return (l1 + l2) * c->kq_m3_rad / (l1 * c->S1_m2 + l2 * c->S2_m2);
+}
+
+/** Fills the derived constants of the engineered RC (cfg checked). */
+void vsv_rc_derive(const vsv_rc_config_t *cfg, vsv_rc_state_t *st);
 
 #ifdef __cplusplus
 }

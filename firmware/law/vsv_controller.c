@@ -98,14 +98,8 @@ static void out_safe(vsv_controller_out_t *out, uint32_t status) {
   out->u_unsat_v = 0.0f;
 }
 
-static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
-                         const vsv_meas_t *meas, const float *ydot_true, vsv_controller_out_t *out) {
-  vsv_law_in_t in;
-  vsv_ref_sample_t ref;
-  float vhat = 0.0f;
-  float u = 0.0f;
-  uint32_t status = 0u;
-  int32_t rc;
+/* Misuse (NULL, not initialised): 0 V, FAULT_INTERNAL, everything else zero. */
+static void out_misuse(vsv_controller_out_t *out) {
   if (out != NULL) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     out->yd_m = 0.0f;
@@ -115,55 +109,72 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
     out->yd_dddot_m_s3 = 0.0f;
     out->ydot_used_m_s = 0.0f;
   }
+}
+
+/* A fault tick: the safe output, and the RC is told 0 V was applied. */
+static int32_t fault_tick(vsv_controller_state_t *st, vsv_controller_out_t *out, uint32_t status) {
+  out_safe(out, status);
+  st->u_prev_v = 0.0f;
+  vsv_rc_notify_output(&st->rc, 0.0f);
+  return VSV_OK;
+}
+
+static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                         const vsv_meas_t *meas, const float *ydot_true, vsv_controller_out_t *out) {
+  vsv_law_in_t in;
+  float vhat = 0.0f;
+  float u = 0.0f;
+  uint32_t status = 0u;
+  int32_t rc;
   if (cfg == NULL || st == NULL || meas == NULL || out == NULL) {
+    out_misuse(out);
     return VSV_E_NULL;
   }
   if (st->magic != VSV_CTRL_MAGIC) {
+    out_misuse(out);
     return VSV_E_STATE;
   }
   if (st->ticks < 0xFFFFFFFFu) {
     st->ticks += 1u;
   }
-  rc = vsv_ref_step(&cfg->ref, &st->ref, &ref);
+  /* The reference sample goes straight into the law's input (no copy). */
+  rc = vsv_ref_step(&cfg->ref, &st->ref, &in.ref);
   if (rc != VSV_OK) {
+    out_misuse(out);
     return rc;
   }
-  out->yd_m = ref.yd_m;
-  out->yd_dot_m_s = ref.yd_dot_m_s;
-  out->yd_ddot_m_s2 = ref.yd_ddot_m_s2;
-  out->yd_dddot_m_s3 = ref.yd_dddot_m_s3;
+  out->yd_m = in.ref.yd_m;
+  out->yd_dot_m_s = in.ref.yd_dot_m_s;
+  out->yd_ddot_m_s2 = in.ref.yd_ddot_m_s2;
+  out->yd_dddot_m_s3 = in.ref.yd_dddot_m_s3;
+  out->ydot_used_m_s = 0.0f;
+  in.y_m = meas->y_m;
+  in.force_n = meas->force_n;
+  in.omega_rad_s = meas->omega_rad_s;
 
-  /* 1. measurement checks */
-  if (!vsv_finite(meas->y_m) || !vsv_finite(meas->force_n) || !vsv_finite(meas->omega_rad_s) ||
+  /* 1. measurement checks. One test accepts every good set (a NaN fails every comparison,
+   * an infinity the range ones); only a rejected set is told apart: non-finite, or range. */
+  if (!(in.y_m >= cfg->y_min_m && in.y_m <= cfg->y_max_m &&
+        fabsf(in.force_n) <= cfg->force_max_n && fabsf(in.omega_rad_s) <= cfg->omega_max_rad_s) ||
       (ydot_true != NULL && !vsv_finite(*ydot_true))) {
-    status |= VSV_STATUS_FAULT_MEAS_NAN;
-  } else if (meas->y_m < cfg->y_min_m || meas->y_m > cfg->y_max_m ||
-             fabsf(meas->force_n) > cfg->force_max_n ||
-             fabsf(meas->omega_rad_s) > cfg->omega_max_rad_s) {
-    status |= VSV_STATUS_FAULT_MEAS_RANGE;
-  }
-  if (status != 0u) {
-    out_safe(out, status);
+    if (!vsv_finite(in.y_m) || !vsv_finite(in.force_n) || !vsv_finite(in.omega_rad_s) ||
+        (ydot_true != NULL && !vsv_finite(*ydot_true))) {
+      status = VSV_STATUS_FAULT_MEAS_NAN;
+    } else {
+      status = VSV_STATUS_FAULT_MEAS_RANGE;
+    }
     out->ydot_est_m_s = st->est.vhat_m_s;
-    st->u_prev_v = 0.0f;
-    vsv_rc_notify_output(&st->rc, 0.0f);
-    return VSV_OK;
+    return fault_tick(st, out, status);
   }
   /* 2. velocity estimate */
-  rc = vsv_vel_est_step(&cfg->est, &st->est, meas->y_m, meas->omega_rad_s, &vhat);
+  rc = vsv_vel_est_step(&cfg->est, &st->est, in.y_m, in.omega_rad_s, &vhat);
   if (rc != VSV_OK) {
-    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
-    st->u_prev_v = 0.0f;
-    vsv_rc_notify_output(&st->rc, 0.0f);
-    return VSV_OK;
+    out->ydot_est_m_s = 0.0f;
+    return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
   }
   out->ydot_est_m_s = vhat;
   /* 3.-4. the law */
-  in.y_m = meas->y_m;
   in.ydot_m_s = (ydot_true != NULL) ? *ydot_true : vhat;
-  in.force_n = meas->force_n;
-  in.omega_rad_s = meas->omega_rad_s;
-  in.ref = ref;
   out->ydot_used_m_s = in.ydot_m_s;
   switch (cfg->law) {
     case VSV_LAW_RC:
@@ -180,19 +191,16 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
       break;
   }
   if (rc != VSV_OK || !vsv_finite(u)) {
-    out_safe(out, VSV_STATUS_FAULT_INTERNAL);
-    st->u_prev_v = 0.0f;
-    vsv_rc_notify_output(&st->rc, 0.0f);
-    return VSV_OK;
+    return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
   }
   /* 5. saturation */
   out->u_unsat_v = u;
   if (u > cfg->u_max_v) {
     u = cfg->u_max_v;
-    status |= VSV_STATUS_SATURATED;
+    status = VSV_STATUS_SATURATED;
   } else if (u < -cfg->u_max_v) {
     u = -cfg->u_max_v;
-    status |= VSV_STATUS_SATURATED;
+    status = VSV_STATUS_SATURATED;
   }
   if (cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) {
     const vsv_rc_config_t *rcc = (cfg->law == VSV_LAW_RC) ? &cfg->rc : &cfg->rc_literal;
@@ -200,13 +208,13 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
         fabsf(st->rc.diag.mu[2]) <= rcc->eps3) {
       status |= VSV_STATUS_BOUNDARY_LAYER;
     }
+    if (cfg->law == VSV_LAW_RC) {
+      st->rc.u_prev_v = u; /* = vsv_rc_notify_output(&st->rc, u): u is finite here */
+    }
   }
   out->u_v = u;
   out->status = status;
   st->u_prev_v = u;
-  if (cfg->law == VSV_LAW_RC) {
-    vsv_rc_notify_output(&st->rc, u);
-  }
   return VSV_OK;
 }
 

@@ -12,6 +12,29 @@
 #include "law_util.h"
 #include "rc_internal.h"
 
+void vsv_rc_derive(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
+  vsv_rc_derived_t *d = &st->d;
+  const float frac = vsv_rc_dist_frac(cfg);
+  d->s_bar_m2 = 0.5f * (cfg->S1_m2 + cfg->S2_m2);
+  d->v0_s1_m = cfg->V0_m3 / cfg->S1_m2;
+  d->v0_s2_m = cfg->V0_m3 / cfg->S2_m2;
+  d->c_kq_m3_rad = cfg->pump_torque_coupling * cfg->kq_m3_rad;
+  d->rho1_n = (cfg->dFf_max_n + cfg->dF_max_n) * frac +
+              (cfg->Bp_ns_m + fabsf(cfg->load_c_ns_m) + cfg->k12 * cfg->mass_kg) *
+                  cfg->vel_err_max_m_s;
+  d->rho2_n = (cfg->dFf_max_n + cfg->dF_max_n) * frac + cfg->Bp_ns_m * cfg->vel_err_max_m_s;
+  d->p22_m = st->p22 * cfg->mass_kg;
+  d->k12_m = cfg->k12 * cfg->mass_kg;
+  d->nrho1_slope = -d->rho1_n * (0.5f * VSV_LAW_PI / cfg->eps1);
+  d->bp_cl_ns_m = cfg->Bp_ns_m + cfg->load_c_ns_m;
+  d->half_tick_s = 0.5f * cfg->tick_s;
+  d->b3 = cfg->km_nm_v / cfg->Ja_kgm2;
+  d->phi3_gain = d->b3 * 2.0f * st->p3;
+  d->dtb_km_v = cfg->dTb_max_nm / cfg->km_nm_v;
+  d->one_m_rhoE3 = 1.0f - st->rhoE3;
+  d->tick_wl = cfg->tick_s * cfg->load_est_w_rad_s;
+}
+
 int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   int32_t rc;
   if (cfg == NULL || st == NULL) {
@@ -26,11 +49,11 @@ int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   st->p2 = cfg->q2 / (2.0f * cfg->k2);
   st->p3 = cfg->q3 / (2.0f * cfg->k3);
   st->rhoE3 = cfg->dkm_max_nm_v / cfg->km_nm_v;
+  vsv_rc_derive(cfg, st);
   /* Loop 2 acts through the stiff oil column within one tick: its linear-region gain must stay
    * well below 1 per tick or the force error alternates (docs/control-law.md, loop 2). */
   {
-    float frac = vsv_rc_dist_frac(cfg);
-    float rho2 = (cfg->dFf_max_n + cfg->dF_max_n) * frac + cfg->Bp_ns_m * cfg->vel_err_max_m_s;
+    float rho2 = st->d.rho2_n;
     float g2 = 2.0f * st->p2 * cfg->beta2 + VSV_LAW_PI * rho2 * rho2 * st->p2 / cfg->eps2;
     if (!(g2 <= VSV_RC_G2_MAX)) {
       return VSV_CFG_ERR(VSV_RC_F_BETA2);
@@ -46,11 +69,14 @@ int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   return VSV_OK;
 }
 
+/* The tick. Every expression is the one of docs/control-law.md §5, with its config-only parts
+ * taken from st->d (same operations, same order: bit-identical to computing them here). */
 int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_law_in_t *in,
                     float *u_v) {
-  float m, T, y, v, x2, w, s_bar, g, ff, wdot_model, a_model, d_meas, dhat, frac;
-  float x11, x12, phi1, rho1, mu1, u11, u21, u1, edd, phi1_dot, u1_dot, a_dot;
-  float z2, phi2, rho2, mu2, u12, u22, f2, u2_dot, z3, b3, phi3, rho3, mu3, u13;
+  const vsv_rc_derived_t *d;
+  float m, y, v, x2, w, g, ff, c_x2, wdot_model, a_model, d_meas, dhat;
+  float x11, x12, phi1, rho1, mu1, u11, slope1, u21, u1, edd, phi1_dot, u1_dot, a_dot;
+  float z2, phi2, rho2, mu2, u12, u22, f2, u2_dot, z3, phi3, rho3, mu3, u13;
   float u_known, u, u_sat;
   if (cfg == NULL || st == NULL || in == NULL || u_v == NULL) {
     return VSV_E_NULL;
@@ -58,20 +84,19 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   if (st->magic != VSV_RC_MAGIC || st->literal != 0u) {
     return VSV_E_STATE;
   }
+  d = &st->d;
   m = cfg->mass_kg;
-  T = cfg->tick_s;
   y = in->y_m;
   v = in->ydot_m_s;
   x2 = in->force_n;
   w = in->omega_rad_s;
-  s_bar = 0.5f * (cfg->S1_m2 + cfg->S2_m2);
-  g = vsv_rc_flow_gain(cfg, y);
+  g = vsv_rc_flow_gain_inl(cfg, d, y);
   ff = cfg->load_f0_n + cfg->load_k_n_m * (y - cfg->load_y0_m) + cfg->load_c_ns_m * v;
 
   /* Modelled rod acceleration from the motor model and the last applied voltage (rigid
    * fluid: y'' = G w'). Used where the paper's u1' needs y'' (no force noise enters). */
-  wdot_model = (cfg->km_nm_v * st->u_prev_v - cfg->Bm_nms_rad * w -
-                cfg->pump_torque_coupling * cfg->kq_m3_rad * x2 / s_bar) / cfg->Ja_kgm2;
+  c_x2 = d->c_kq_m3_rad * x2 / d->s_bar_m2; /* c kq (P1 - P2) taken as c kq x2 / S-bar */
+  wdot_model = (cfg->km_nm_v * st->u_prev_v - cfg->Bm_nms_rad * w - c_x2) / cfg->Ja_kgm2;
   a_model = (st->started != 0u) ? g * wdot_model : 0.0f;
   /* Lumped disturbance dFf + dF seen by the force sensor: the known part of h1 that the
    * measured force reveals (m a is a few N against loads of kN). */
@@ -82,16 +107,26 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
     st->started = 1u;
   }
   dhat = st->dhat_n;
-  frac = vsv_rc_dist_frac(cfg);
 
   /* ---- loop 1: virtual pressure-difference force u1 [N] ---- */
   x11 = m * (y - in->ref.yd_m);
   x12 = m * (v - in->ref.yd_dot_m_s);
   phi1 = 2.0f * (st->p12 * x11 + st->p22 * x12);
-  rho1 = (cfg->dFf_max_n + cfg->dF_max_n) * frac +
-         (cfg->Bp_ns_m + fabsf(cfg->load_c_ns_m) + cfg->k12 * m) * cfg->vel_err_max_m_s;
+  rho1 = d->rho1_n;
   mu1 = phi1 * rho1;
-  u11 = vsv_rc_boundary(mu1, rho1, cfg->eps1);
+  /* Boundary layer u11 = BL(mu1) and its slope BL'(mu1) (0 outside the layer). */
+  if (mu1 > cfg->eps1) {
+    u11 = -rho1;
+    slope1 = 0.0f;
+  } else if (mu1 < -cfg->eps1) {
+    u11 = rho1;
+    slope1 = 0.0f;
+  } else {
+    const float x = 0.5f * VSV_LAW_PI * mu1 / cfg->eps1;
+    u11 = -rho1 * vsv_rc_sin_inl(x);
+    /* cos(x) = sin(pi/2 - |x|) on [-pi/2, pi/2] */
+    slope1 = d->nrho1_slope * vsv_rc_sin_inl(0.5f * VSV_LAW_PI - fabsf(x));
+  }
   u21 = -cfg->beta1 * phi1;
   u1 = m * in->ref.yd_ddot_m_s2 + cfg->Bp_ns_m * v + ff + dhat - cfg->k11 * x11 - cfg->k12 * x12 +
        u11 + u21;
@@ -101,33 +136,32 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
    * part: feedforward m yd'' plus the loop-1 feedback). x11' = x12, x12' = m (y'' - yd''),
    * y'' = a_model, dhat' = 0 (its rate is part of the bounded residual). */
   edd = a_model - in->ref.yd_ddot_m_s2;
-  phi1_dot = 2.0f * (st->p12 * x12 + st->p22 * m * edd);
-  a_dot = m * in->ref.yd_dddot_m_s3 - cfg->k11 * x12 - cfg->k12 * m * edd +
-          (vsv_rc_boundary_slope(mu1, rho1, cfg->eps1) * rho1 - cfg->beta1) * phi1_dot;
-  u1_dot = (cfg->Bp_ns_m + cfg->load_c_ns_m) * a_model + cfg->load_k_n_m * v + a_dot;
+  phi1_dot = 2.0f * (st->p12 * x12 + d->p22_m * edd);
+  a_dot = m * in->ref.yd_dddot_m_s3 - cfg->k11 * x12 - d->k12_m * edd +
+          (slope1 * rho1 - cfg->beta1) * phi1_dot;
+  u1_dot = d->bp_cl_ns_m * a_model + cfg->load_k_n_m * v + a_dot;
 
   /* ---- loop 2: force error -> rod-force target F2, realised by the virtual speed ---- */
   z2 = x2 - u1;
   phi2 = 2.0f * st->p2 * z2; /* B2 = 1 on the slow manifold (input: the force m G u2') */
-  rho2 = (cfg->dFf_max_n + cfg->dF_max_n) * frac + cfg->Bp_ns_m * cfg->vel_err_max_m_s;
+  rho2 = d->rho2_n;
   mu2 = phi2 * rho2;
-  u12 = vsv_rc_boundary(mu2, rho2, cfg->eps2);
+  u12 = vsv_rc_boundary_inl(mu2, rho2, cfg->eps2);
   u22 = -cfg->beta2 * phi2;
   /* The voltage held over [t_k, t_k+1) sets a constant u2' over the tick: take the inertial
    * part of the virtual force at mid-tick (midpoint rule) so the integrated feedforward has no
    * O(T) lead or lag. F2 = u1(mid) - M(mid) + u12 + u22 = A + (T/2) A' + u12 + u22. */
-  f2 = (u1 - (cfg->Bp_ns_m * v + ff + dhat)) + 0.5f * T * a_dot + u12 + u22;
+  f2 = (u1 - (cfg->Bp_ns_m * v + ff + dhat)) + d->half_tick_s * a_dot + u12 + u22;
   u2_dot = f2 / (m * g);
 
   /* ---- loop 3: motor speed error -> voltage ---- */
   z3 = w - st->u2_rad_s;
-  b3 = cfg->km_nm_v / cfg->Ja_kgm2;
-  u_known = (cfg->Bm_nms_rad * (w + 0.5f * T * u2_dot) + cfg->pump_torque_coupling * cfg->kq_m3_rad * x2 / s_bar +
+  u_known = (cfg->Bm_nms_rad * (w + d->half_tick_s * u2_dot) + c_x2 +
              cfg->Ja_kgm2 * (u2_dot - cfg->k3 * z3)) / cfg->km_nm_v;
-  phi3 = b3 * 2.0f * st->p3 * z3;
-  rho3 = (cfg->dTb_max_nm / cfg->km_nm_v + st->rhoE3 * fabsf(u_known)) / (1.0f - st->rhoE3);
+  phi3 = d->phi3_gain * z3;
+  rho3 = (d->dtb_km_v + st->rhoE3 * fabsf(u_known)) / d->one_m_rhoE3;
   mu3 = phi3 * rho3;
-  u13 = vsv_rc_boundary(mu3, rho3, cfg->eps3);
+  u13 = vsv_rc_boundary_inl(mu3, rho3, cfg->eps3);
   u = u_known + u13;
 
   if (!vsv_finite(u)) {
@@ -135,8 +169,8 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   }
   /* Anti-windup: integrate u2 with the rate the clipped voltage can deliver. */
   u_sat = vsv_clampf(u, -cfg->u_max_v, cfg->u_max_v);
-  st->u2_rad_s += T * (u2_dot - b3 * (u - u_sat));
-  st->dhat_n += T * cfg->load_est_w_rad_s * (d_meas - dhat);
+  st->u2_rad_s += cfg->tick_s * (u2_dot - d->b3 * (u - u_sat));
+  st->dhat_n += d->tick_wl * (d_meas - dhat);
   st->u_prev_v = u_sat;
 
   st->diag.u1_n = u1;

@@ -4,31 +4,9 @@
 #include "law_util.h"
 #include "rc_internal.h"
 
-float vsv_rc_sin_half_pi(float x) {
-  float x2;
-  const float h = 0.5f * VSV_LAW_PI;
-  if (x > h) {
-    x = h;
-  } else if (x < -h) {
-    x = -h;
-  }
-  x2 = x * x;
-  /* Taylor to x^11: truncation < 6e-8 on [-pi/2, pi/2]. */
-  return x * (1.0f + x2 * (-1.0f / 6.0f +
-                           x2 * (1.0f / 120.0f +
-                                 x2 * (-1.0f / 5040.0f +
-                                       x2 * (1.0f / 362880.0f + x2 * (-1.0f / 39916800.0f))))));
-}
+float vsv_rc_sin_half_pi(float x) { return vsv_rc_sin_inl(x); }
 
-float vsv_rc_boundary(float mu, float rho, float eps) {
-  if (mu > eps) {
-    return -rho;
-  }
-  if (mu < -eps) {
-    return rho;
-  }
-  return -rho * vsv_rc_sin_half_pi(0.5f * VSV_LAW_PI * mu / eps);
-}
+float vsv_rc_boundary(float mu, float rho, float eps) { return vsv_rc_boundary_inl(mu, rho, eps); }
 
 void vsv_rc_lyap2(float k11, float k12, float q11, float q12, float *p11, float *p12,
                   float *p22) {

@@ -46,8 +46,12 @@ int32_t vsv_ref_init(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, float y0_
   return VSV_OK;
 }
 
-static void ref_eval(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
-                     vsv_ref_sample_t *out) {
+/* Inlined into vsv_ref_step (the per-tick path: no call chain step -> peek -> eval). */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void ref_eval(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
+                            vsv_ref_sample_t *out) {
   const float *c = st->c;
   float tau;
   float p, d1, d2, d3, inv_t;
@@ -88,10 +92,13 @@ int32_t vsv_ref_peek(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
 }
 
 int32_t vsv_ref_step(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, vsv_ref_sample_t *out) {
-  int32_t rc = vsv_ref_peek(cfg, st, out);
-  if (rc != VSV_OK) {
-    return rc;
+  if (cfg == NULL || st == NULL || out == NULL) {
+    return VSV_E_NULL;
   }
+  if (st->magic != VSV_REF_MAGIC) {
+    return VSV_E_STATE;
+  }
+  ref_eval(cfg, st, out);
   if (st->k < st->n) {
     st->k += 1u;
   }

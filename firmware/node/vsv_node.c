@@ -11,6 +11,13 @@
 
 static const vsv_controller_out_t k_no_ctrl_out; /* all zero */
 
+/* The node's sensor indices are the codec fast path's. */
+typedef char vsv_node_assert_sensor_idx[((int)VSV_NODE_SENSOR_POS == (int)VSV_CODEC_SENSOR_POS &&
+                                         (int)VSV_NODE_SENSOR_FORCE == (int)VSV_CODEC_SENSOR_FORCE &&
+                                         (int)VSV_NODE_SENSOR_SPEED == (int)VSV_CODEC_SENSOR_SPEED &&
+                                         (int)VSV_NODE_SENSOR_COUNT == (int)VSV_CODEC_SENSOR_COUNT)
+                                            ? 1 : -1];
+
 static uint16_t u16_sat_inc(uint16_t v) { return (v < 0xFFFFu) ? (uint16_t)(v + 1u) : v; }
 static uint32_t u32_sat_inc(uint32_t v) { return (v < 0xFFFFFFFFu) ? (v + 1u) : v; }
 
@@ -94,6 +101,7 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
   return VSV_OK;
 }
 
+/* The generic check (FADEC_DMD, every 10th tick). */
 static int32_t e2e_check(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
   const int32_t r = vsv_e2e_check(&st->rx_cfg[idx], &st->rx[idx], frame);
   st->last_e2e = r;
@@ -107,48 +115,29 @@ static int32_t e2e_check(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame
   return VSV_OK;
 }
 
+/* A sensor frame: the codec's fused E2E check + decode (vsv_codec_rx_sensor, the same result
+ * as vsv_e2e_check then vsv_codec_decode_*: the counter advances only for a frame that passed
+ * the CRC, the value is decoded only from an accepted frame). */
 static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
-  vsv_node_sample_t *s = &st->sample[idx];
-  int32_t rc;
-  float value = 0.0f;
-  uint16_t tick = 0u;
-  uint8_t fault = 0u;
-  /* Decode before the stateful E2E check would be wrong (the counter must advance only for
-   * a frame that passed the CRC), so check first, then decode. */
-  rc = e2e_check(st, idx, frame);
-  if (rc != VSV_OK) {
-    return rc;
-  }
-  if (idx == (uint32_t)VSV_NODE_SENSOR_POS) {
-    vsv_codec_pos_t v;
-    rc = vsv_codec_decode_pos(frame, &v);
-    value = v.y_m;
-    tick = v.tick;
-    fault = v.sensor_fault;
-  } else if (idx == (uint32_t)VSV_NODE_SENSOR_FORCE) {
-    vsv_codec_force_t v;
-    rc = vsv_codec_decode_force(frame, &v);
-    value = v.force_n;
-    tick = v.tick;
-    fault = v.sensor_fault;
-  } else {
-    vsv_codec_speed_t v;
-    rc = vsv_codec_decode_speed(frame, &v);
-    value = v.omega_rad_s;
-    tick = v.tick;
-    fault = v.sensor_fault;
+  vsv_codec_sensor_t v;
+  int32_t e2e = (int32_t)VSV_E2E_OK;
+  const int32_t rc = vsv_codec_rx_sensor(idx, st->rx_cfg[idx].max_delta_counter, &st->rx[idx],
+                                         frame, &e2e, &v);
+  st->last_e2e = e2e;
+  if (e2e == (int32_t)VSV_E2E_OK_SOME_LOST) {
+    st->events |= VSV_NODE_ST_FRAMES_LOST;
   }
   if (rc != VSV_OK) {
-    st->events |= VSV_NODE_ST_DECODE_ERROR;
+    st->events |= (rc == VSV_E_FRAME) ? VSV_NODE_ST_E2E_REJECTED : VSV_NODE_ST_DECODE_ERROR;
     return rc;
   }
-  if (fault != 0u) {
+  if (v.sensor_fault != 0u) {
     st->events |= VSV_NODE_ST_SENSOR_FAULT;
   }
-  s->value = value;
-  s->tick = tick;
-  s->fault = fault;
-  s->fresh = 1u;
+  st->sample[idx].value = v.value;
+  st->sample[idx].tick = v.tick;
+  st->sample[idx].fault = v.sensor_fault;
+  st->sample[idx].fresh = 1u;
   return VSV_OK;
 }
 
@@ -376,11 +365,11 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   cmd.tick = st->cmd_tick;
   cmd.drive_enable = drive;
   cmd.u_v = u_v;
-  rc = vsv_codec_encode_cmd(&cmd, &st->tx_cmd, &out->frames[0]);
+  rc = vsv_codec_encode_cmd_fast(&cmd, &st->tx_cmd, &out->frames[0]);
   if (rc == VSV_CODEC_E_NAN) { /* cannot happen (the controller output is finite) */
     cmd.u_v = 0.0f;
     cmd.drive_enable = 0u;
-    (void)vsv_codec_encode_cmd(&cmd, &st->tx_cmd, &out->frames[0]);
+    (void)vsv_codec_encode_cmd_fast(&cmd, &st->tx_cmd, &out->frames[0]);
   }
   out->count = 1u;
   st->u_last_v = cmd.u_v;

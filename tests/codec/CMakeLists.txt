@@ -1,6 +1,6 @@
 # Codec, E2E and DBC checks (label sil).
 vsv_add_gtest(vsv_codec_test LABEL sil
-    SOURCES e2e_test.cpp codec_test.cpp
+    SOURCES e2e_test.cpp codec_test.cpp codec_fast_test.cpp
     LIBS vsv_codec vsv_codec_internal_headers)
 vsv_host_flags(vsv_codec_test)
 

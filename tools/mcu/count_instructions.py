@@ -14,6 +14,11 @@ inputs row by row and counts executed instructions inclusively per function:
                      prepared outside the count. Tick 0 activates the node (controller init)
                      and is printed apart from the min/median/max of the ticks after it.
 This is a benchmark (prints figures, never fails on a target); instructions are not cycles.
+
+--profile LAW adds a per-function attribution for that law (exclusive: each executed
+instruction inside the counted functions is charged to the function whose address range holds
+it), median per tick, for the controller-step path (inside vsv_controller_step) and for the
+node-tick path (inside vsv_node_on_frame / vsv_node_tick), with the share of the total.
 """
 from __future__ import annotations
 
@@ -26,6 +31,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_runner import LAW_FUNCS, LAWS, run_law, run_node  # noqa: E402
+from unicorn import UC_HOOK_CODE  # noqa: E402
 from emu import EmuError, McuEmulator  # noqa: E402
 from elf32 import ElfError  # noqa: E402
 from inputs import InputError, load  # noqa: E402
@@ -38,6 +44,90 @@ TARGETS = {("cortex-m4f", "controller step", "rc"): 250, ("cortex-m4f", "node ti
 def stats(xs: list[int]) -> tuple[int, int, int]:
     a = np.array(xs)
     return int(a.min()), int(np.median(a)), int(a.max())
+
+
+class FunctionProfile:
+    """Exclusive instruction counts per function, per emulator call (an extra code hook)."""
+
+    def __init__(self, emu: McuEmulator):
+        self.emu = emu
+        funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
+        self._funcs = funcs
+        self._cache: dict[int, str] = {}
+        self.current: dict[str, int] = {}
+        self.per_call: list[dict[str, int]] = []
+        emu.uc.hook_add(UC_HOOK_CODE, self._on_code)
+
+    def _name(self, addr: int) -> str:
+        n = self._cache.get(addr)
+        if n is None:
+            n = "?"
+            for base, size, name in self._funcs:
+                if base <= addr < base + size:
+                    n = name
+                    break
+            self._cache[addr] = n
+        return n
+
+    def _on_code(self, uc, address, size, user_data):
+        # Only inside a watched function (the counted ones: vsv_controller_step, or
+        # vsv_node_on_frame / vsv_node_tick), so the bench's own work is left out. emu.py's
+        # hook was added first and has already pushed/popped its frame for this address.
+        if not self.emu._frames:
+            return
+        n = self._name(address)
+        self.current[n] = self.current.get(n, 0) + 1
+
+    def mark(self) -> None:
+        """End of one tick's call(s): store and reset the running counts."""
+        self.per_call.append(self.current)
+        self.current = {}
+
+
+def print_profile(title: str, per_tick: list[dict[str, int]], exclude: tuple[str, ...]) -> None:
+    ticks = per_tick[1:] or per_tick
+    names = sorted({n for t in ticks for n in t} - set(exclude))
+    rows = [(n, int(np.median([t.get(n, 0) for t in ticks]))) for n in names]
+    total = int(np.median([sum(v for k, v in t.items() if k not in exclude) for t in ticks]))
+    rows.sort(key=lambda r: -r[1])
+    print(f"\n{title}: median instructions per tick by function (exclusive), total {total}")
+    for n, v in rows:
+        if v:
+            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
+
+
+def run_profile(build_dir: str, law: str, inp) -> None:
+    info = load_build(build_dir)
+    emu = McuEmulator(info["bench_elf"], info["core"])
+    prof = FunctionProfile(emu)
+    orig_call = emu.call
+
+    def call_and_mark(func, args=(), watch=(), limit=None, **kw):
+        prof.current = {}
+        r = orig_call(func, args, watch, **({"limit": limit} if limit else {}))
+        if func in ("vsv_bench_law_step", "vsv_bench_node_run"):
+            prof.mark()
+        return r
+
+    emu.call = call_and_mark  # type: ignore[method-assign]
+    run_law(emu, law, inp)
+    print_profile(f"{info['core']} {law} controller step (vsv_controller_step)", prof.per_call, ())
+    prof.per_call = []
+    emu2 = McuEmulator(info["bench_elf"], info["core"])
+    prof2 = FunctionProfile(emu2)
+    orig2 = emu2.call
+
+    def call_and_mark2(func, args=(), watch=(), limit=None, **kw):
+        prof2.current = {}
+        r = orig2(func, args, watch, **({"limit": limit} if limit else {}))
+        if func == "vsv_bench_node_run":
+            prof2.mark()
+        return r
+
+    emu2.call = call_and_mark2  # type: ignore[method-assign]
+    run_node(emu2, law, inp)
+    print_profile(f"{info['core']} {law} node tick (vsv_node_on_frame x n + vsv_node_tick)",
+                  prof2.per_call, ())
 
 
 def _main_fixed(a) -> int:
@@ -57,6 +147,8 @@ def main(argv=None) -> int:
     ap.add_argument("-n", type=int, default=2000, help="rows to synthesise (default 2000)")
     ap.add_argument("--laws", default="rc,rc-literal,smc,hti")
     ap.add_argument("--json")
+    ap.add_argument("--profile", metavar="LAW",
+                    help="also print a per-function attribution (exclusive) for this law")
     ap.add_argument("--fixed", action="store_true",
                     help="the fixed-point controller (vsv_law_q) on the M0+: vsv_bench_q_<part>.elf, "
                          "laws rc,smc,hti (tools/mcu/count_fixed.py)")
@@ -116,6 +208,16 @@ def main(argv=None) -> int:
             extra = (f"  [tick 0 (activation, controller init): {r['activation_tick']};"
                      f" measured stack of vsv_bench_node_run: {r['measured_stack_bytes']} B]")
         print(f"{r['core']:<15}{r['what']:<17}{r['law']:<12}{r['function']:<22}{mn:>7}{md:>8}{mx:>7}  {tgt}{extra}")
+    if a.profile:
+        if a.profile not in LAWS:
+            print(f"count_instructions: --profile: unknown law {a.profile}", file=sys.stderr)
+            return 2
+        try:
+            for bd in a.build_dirs:
+                run_profile(bd, a.profile, inp)
+        except (BuildError, ElfError, EmuError) as e:
+            print(f"count_instructions: error: {e}", file=sys.stderr)
+            return 2
     if a.json:
         Path(a.json).write_text(json.dumps({"inputs": inp.source, "ticks": len(inp), "results": results}, indent=2))
     return 0

@@ -182,6 +182,38 @@ int32_t vsv_codec_encode_cmd(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
 int32_t vsv_codec_encode_status(const vsv_codec_status_t *in, vsv_e2e_tx_t *tx,
                                 vsv_can_frame_t *out);
 
+/* ---- Controller role, fast path (the node's tick) ---------------------------------------- */
+/** Sensor index of vsv_codec_rx_sensor (= the node's VSV_NODE_SENSOR_*). */
+enum { VSV_CODEC_SENSOR_POS = 0, VSV_CODEC_SENSOR_FORCE = 1, VSV_CODEC_SENSOR_SPEED = 2,
+       VSV_CODEC_SENSOR_COUNT = 3 };
+
+/** One decoded sensor frame: y_m, force_n or omega_rad_s, its Tick and SensorFault. */
+typedef struct {
+  float value;
+  uint16_t tick;
+  uint8_t sensor_fault;
+} vsv_codec_sensor_t;
+
+/** Fused E2E check + decode of EHA_POS / EHA_FORCE / EHA_SPEED (sensor = VSV_CODEC_SENSOR_*),
+ *  for a frame whose id the caller has matched to that sensor. Exactly the result of
+ *  vsv_e2e_check(cfg = {VSV_CODEC_DATA_ID(id), VSV_CODEC_DLC, max_delta_counter}, rx, frame)
+ *  followed, for an accepted frame, by vsv_codec_decode_pos/force/speed: *e2e_status = the
+ *  vsv_e2e_check result (a VSV_E2E_* status, or its config error); returns VSV_E_FRAME when the
+ *  E2E check rejects the frame (rx as vsv_e2e_check leaves it, *out untouched),
+ *  VSV_CODEC_E_RAW_RANGE when the value's raw is outside the DBC range (rx has advanced, as in
+ *  the generic path), VSV_OK with *out filled; VSV_E_NULL / VSV_E_RANGE (sensor) on misuse.
+ *  Hand-written from the DBC's layout (one table row per sensor, the CRC unrolled, no generic
+ *  unpack): ~3x fewer instructions than the generic path (docs/mcu.md); tests/codec compares it
+ *  with the generic path over every signal at its limits. O(1). */
+int32_t vsv_codec_rx_sensor(uint32_t sensor, uint8_t max_delta_counter, vsv_e2e_rx_t *rx,
+                            const vsv_can_frame_t *frame, int32_t *e2e_status,
+                            vsv_codec_sensor_t *out);
+
+/** VSV_CMD written byte by byte (no generated pack): the same frame, counter step and return
+ *  value as vsv_codec_encode_cmd (checked by tests/codec at every signal's limits). */
+int32_t vsv_codec_encode_cmd_fast(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
+                                  vsv_can_frame_t *out);
+
 /* ---- Peer role (harness, tests) --------------------------------------------------------- */
 int32_t vsv_codec_encode_pos(const vsv_codec_pos_t *in, vsv_e2e_tx_t *tx, vsv_can_frame_t *out);
 int32_t vsv_codec_encode_force(const vsv_codec_force_t *in, vsv_e2e_tx_t *tx,

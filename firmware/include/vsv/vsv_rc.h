@@ -36,6 +36,9 @@
  * Timing: called once per tick with this tick's measurements; the output is held for a tick.
  * Ownership / threads: caller-owned config (const) and state; not thread-safe on one state.
  * Complexity: O(1), a fixed number of float operations, no loops, no heap, no recursion.
+ * Cost: every config-only product and quotient is computed once by vsv_rc_init (vsv_rc_derived_t)
+ * and the boundary layer, its slope and G(y) are inlined; docs/mcu.md gives the instructions per
+ * tick on a Cortex-M4F. The config must not change between vsv_rc_init and vsv_rc_step.
  */
 #ifndef VSV_RC_H
 #define VSV_RC_H
@@ -124,6 +127,28 @@ typedef struct {
   float rho[3];      /**< rho_1..3 */
 } vsv_rc_diag_t;
 
+/** Constants derived from the config once by vsv_rc_init (engineered RC only), so a tick does
+ *  no config-only arithmetic. Each is the same float operations, in the same order, that the
+ *  law's equations apply to the config, so caching them changes no bit of the output. */
+typedef struct {
+  float s_bar_m2;       /**< (S1 + S2) / 2 */
+  float v0_s1_m;        /**< V0 / S1 */
+  float v0_s2_m;        /**< V0 / S2 */
+  float c_kq_m3_rad;    /**< pump_torque_coupling kq */
+  float rho1_n;         /**< rho_1 (config-only: design bounds, frac, v_err) */
+  float rho2_n;         /**< rho_2 */
+  float p22_m;          /**< p22 m */
+  float k12_m;          /**< k12 m */
+  float nrho1_slope;    /**< -rho_1 (pi/2) / eps1: BL' = nrho1_slope cos(pi mu1 / 2 eps1) */
+  float bp_cl_ns_m;     /**< Bp + cL */
+  float half_tick_s;    /**< T / 2 */
+  float b3;             /**< B3 = km / Ja */
+  float phi3_gain;      /**< 2 B3 P3 */
+  float dtb_km_v;       /**< dTb / km */
+  float one_m_rhoE3;    /**< 1 - rho_E3 */
+  float tick_wl;        /**< T wL */
+} vsv_rc_derived_t;
+
 typedef struct {
   float p11, p12, p22;  /**< P1 (symmetric 2x2) from A1^T P1 + P1 A1 = -Q1 */
   float p2, p3;         /**< P2, P3 (scalars) */
@@ -134,6 +159,8 @@ typedef struct {
   uint32_t started;     /**< RC: 0 until the first step initialised u2 and dhat */
   uint32_t literal;     /**< 1: initialised by vsv_rc_literal_init */
   vsv_rc_diag_t diag;   /**< diagnostics of the last step */
+  vsv_rc_derived_t d;   /**< RC: config-derived constants (vsv_rc_init); the config passed to
+                             vsv_rc_step must be the one given to vsv_rc_init */
   uint32_t magic;
 } vsv_rc_state_t;
 

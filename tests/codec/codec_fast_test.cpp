@@ -1,0 +1,224 @@
+// The controller-role fast path (vsv_codec_rx_sensor, vsv_codec_encode_cmd_fast) against the
+// generic path built on the cantools-generated code (vsv_e2e_check + vsv_codec_decode_*,
+// vsv_codec_encode_cmd): every signal at and around its limits, raw values outside the DBC
+// range, and every E2E outcome. The DBC stays the single source: a layout change in the DBC
+// regenerates the generic path and this test then fails until the fast path follows.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "gen/vsv_dbc.h"
+#include "vsv/vsv_codec.h"
+#include "vsv/vsv_e2e.h"
+#include "vsv_codec_internal.h"
+
+namespace {
+
+constexpr uint16_t kIds[VSV_CODEC_SENSOR_COUNT] = {VSV_CODEC_ID_POS, VSV_CODEC_ID_FORCE,
+                                                   VSV_CODEC_ID_SPEED};
+
+// Generic path, as the node did it before the fast path: check, then decode.
+struct Generic {
+  int32_t rc;
+  int32_t e2e;
+  vsv_codec_sensor_t v;
+};
+
+Generic generic_rx(uint32_t sensor, uint8_t max_delta, vsv_e2e_rx_t *rx, const vsv_can_frame_t &f) {
+  Generic g{0, 0, {0.0f, 0u, 0u}};
+  vsv_e2e_rx_config_t cfg{VSV_CODEC_DATA_ID(kIds[sensor]), VSV_CODEC_DLC, max_delta};
+  g.e2e = vsv_e2e_check(&cfg, rx, &f);
+  if (!VSV_E2E_ACCEPTED(g.e2e)) {
+    g.rc = VSV_E_FRAME;
+    return g;
+  }
+  if (sensor == VSV_CODEC_SENSOR_POS) {
+    vsv_codec_pos_t p{};
+    g.rc = vsv_codec_decode_pos(&f, &p);
+    g.v = {p.y_m, p.tick, p.sensor_fault};
+  } else if (sensor == VSV_CODEC_SENSOR_FORCE) {
+    vsv_codec_force_t p{};
+    g.rc = vsv_codec_decode_force(&f, &p);
+    g.v = {p.force_n, p.tick, p.sensor_fault};
+  } else {
+    vsv_codec_speed_t p{};
+    g.rc = vsv_codec_decode_speed(&f, &p);
+    g.v = {p.omega_rad_s, p.tick, p.sensor_fault};
+  }
+  return g;
+}
+
+// A sensor frame with any raw value (also outside the DBC range) through the generated pack.
+vsv_can_frame_t sensor_frame(uint32_t sensor, uint32_t raw24, uint16_t tick, uint8_t fault,
+                             uint8_t counter) {
+  vsv_can_frame_t f{};
+  f.id = kIds[sensor];
+  f.dlc = VSV_CODEC_DLC;
+  if (sensor == VSV_CODEC_SENSOR_POS) {
+    vsv_dbc_eha_pos_t m{};
+    m.sensor_fault = fault;
+    m.tick = tick;
+    m.position = raw24;
+    EXPECT_EQ(vsv_dbc_eha_pos_pack(f.data, &m, 8), 8);
+  } else if (sensor == VSV_CODEC_SENSOR_FORCE) {
+    vsv_dbc_eha_force_t m{};
+    m.sensor_fault = fault;
+    m.tick = tick;
+    m.force = int32_t(raw24 << 8) >> 8;  // sign-extend the 24-bit pattern
+    EXPECT_EQ(vsv_dbc_eha_force_pack(f.data, &m, 8), 8);
+  } else {
+    vsv_dbc_eha_speed_t m{};
+    m.sensor_fault = fault;
+    m.tick = tick;
+    m.speed = int32_t(raw24 << 8) >> 8;
+    EXPECT_EQ(vsv_dbc_eha_speed_pack(f.data, &m, 8), 8);
+  }
+  vsv_e2e_tx_t tx{counter};
+  EXPECT_EQ(vsv_e2e_protect(&tx, VSV_CODEC_DATA_ID(kIds[sensor]), &f), VSV_OK);
+  return f;
+}
+
+// Raw values at and around every limit of the sensor's signal, and the 24-bit extremes.
+std::vector<uint32_t> raws_of(uint32_t sensor) {
+  const int32_t mx = (sensor == VSV_CODEC_SENSOR_POS) ? VSV_CODEC_POS_RAW_MAX
+                     : (sensor == VSV_CODEC_SENSOR_FORCE) ? VSV_CODEC_FORCE_RAW_MAX
+                                                           : VSV_CODEC_SPEED_RAW_MAX;
+  const int32_t mn = (sensor == VSV_CODEC_SENSOR_POS) ? 0 : -mx;
+  std::vector<int32_t> v = {mn, mn + 1, mn - 1, mx, mx - 1, mx + 1, 0, 1, -1, mx / 2, mn / 3,
+                            0x7FFFFF, -0x800000, 0x800000, 0xFFFFFF, 12345, -12345};
+  std::vector<uint32_t> out;
+  for (int32_t r : v) out.push_back(uint32_t(r) & 0xFFFFFFu);
+  return out;
+}
+
+void expect_same(const Generic &g, int32_t rc, int32_t e2e, const vsv_codec_sensor_t &v,
+                 const char *what) {
+  EXPECT_EQ(rc, g.rc) << what;
+  EXPECT_EQ(e2e, g.e2e) << what;
+  if (g.rc == VSV_OK) {
+    uint32_t a, b;
+    std::memcpy(&a, &v.value, 4);
+    std::memcpy(&b, &g.v.value, 4);
+    EXPECT_EQ(a, b) << what << ": value bits " << v.value << " vs " << g.v.value;
+    EXPECT_EQ(v.tick, g.v.tick) << what;
+    EXPECT_EQ(v.sensor_fault, g.v.sensor_fault) << what;
+  }
+}
+
+}  // namespace
+
+TEST(CodecFastPath, SensorDecodeEqualsGenericAtEverySignalLimit) {
+  int checked = 0;
+  for (uint32_t s = 0; s < VSV_CODEC_SENSOR_COUNT; ++s) {
+    for (uint32_t raw : raws_of(s)) {
+      for (uint16_t tick : {uint16_t(0), uint16_t(1), uint16_t(0x7FFF), uint16_t(0x8000),
+                            uint16_t(0xFFFF)}) {
+        for (uint8_t fault : {uint8_t(0), uint8_t(1)}) {
+          const vsv_can_frame_t f = sensor_frame(s, raw, tick, fault, 3);
+          vsv_e2e_rx_t rg{}, rf{};
+          ASSERT_EQ(vsv_e2e_rx_reset(&rg), VSV_OK);
+          ASSERT_EQ(vsv_e2e_rx_reset(&rf), VSV_OK);
+          const Generic g = generic_rx(s, 3, &rg, f);
+          vsv_codec_sensor_t v{};
+          int32_t e2e = -999;
+          const int32_t rc = vsv_codec_rx_sensor(s, 3, &rf, &f, &e2e, &v);
+          expect_same(g, rc, e2e, v, "limit sweep");
+          EXPECT_EQ(std::memcmp(&rf, &rg, sizeof rf), 0);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 400);
+}
+
+TEST(CodecFastPath, SensorE2eOutcomesEqualGeneric) {
+  // Every counter delta 0..15 after an accepted frame, every max_delta 1..14 (and the invalid
+  // 0 and 15), a corrupted CRC, a wrong length, a frame protected with another data ID.
+  for (uint32_t s = 0; s < VSV_CODEC_SENSOR_COUNT; ++s) {
+    for (uint8_t md = 0; md <= 15; ++md) {
+      for (uint8_t delta = 0; delta < 16; ++delta) {
+        vsv_e2e_rx_t rg{}, rf{};
+        vsv_e2e_rx_reset(&rg);
+        vsv_e2e_rx_reset(&rf);
+        const vsv_can_frame_t f0 = sensor_frame(s, 1000u, 7u, 0u, 5u);
+        const vsv_can_frame_t f1 = sensor_frame(s, 2000u, 8u, 0u, uint8_t((5u + delta) & 15u));
+        for (const vsv_can_frame_t *f : {&f0, &f1}) {
+          const Generic g = generic_rx(s, md, &rg, *f);
+          vsv_codec_sensor_t v{};
+          int32_t e2e = -999;
+          const int32_t rc = vsv_codec_rx_sensor(s, md, &rf, f, &e2e, &v);
+          expect_same(g, rc, e2e, v, "e2e sequence");
+          EXPECT_EQ(std::memcmp(&rf, &rg, sizeof rf), 0) << "rx state, max_delta " << int(md);
+        }
+      }
+    }
+    vsv_can_frame_t bad = sensor_frame(s, 1000u, 7u, 0u, 5u);
+    bad.data[4] ^= 0x01u;  // CRC no longer matches
+    vsv_can_frame_t shortf = sensor_frame(s, 1000u, 7u, 0u, 5u);
+    shortf.dlc = 7;
+    vsv_can_frame_t other = sensor_frame(s, 1000u, 7u, 0u, 5u);
+    vsv_e2e_tx_t tx{5};
+    vsv_e2e_protect(&tx, VSV_CODEC_DATA_ID(VSV_CODEC_ID_PRESS), &other);  // wrong data ID
+    for (const vsv_can_frame_t *f : {&bad, &shortf, &other}) {
+      vsv_e2e_rx_t rg{}, rf{};
+      const Generic g = generic_rx(s, 3, &rg, *f);
+      vsv_codec_sensor_t v{};
+      int32_t e2e = -999;
+      const int32_t rc = vsv_codec_rx_sensor(s, 3, &rf, f, &e2e, &v);
+      expect_same(g, rc, e2e, v, "rejected frame");
+      EXPECT_EQ(rc, VSV_E_FRAME);
+    }
+  }
+}
+
+TEST(CodecFastPath, SensorMisuse) {
+  vsv_e2e_rx_t rx{};
+  vsv_codec_sensor_t v{};
+  int32_t e2e = 0;
+  const vsv_can_frame_t f = sensor_frame(0, 1u, 1u, 0u, 0u);
+  EXPECT_EQ(vsv_codec_rx_sensor(0, 3, nullptr, &f, &e2e, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_sensor(0, 3, &rx, nullptr, &e2e, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_sensor(0, 3, &rx, &f, nullptr, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_sensor(0, 3, &rx, &f, &e2e, nullptr), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_sensor(3, 3, &rx, &f, &e2e, &v), VSV_E_RANGE);
+}
+
+TEST(CodecFastPath, CmdEncodeEqualsGenericAtEverySignalLimit) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<float> volts = {0.0f, -0.0f, 300.0f, -300.0f, std::nextafter(300.0f, 0.0f),
+                                    std::nextafter(300.0f, 400.0f), -std::nextafter(300.0f, 400.0f),
+                                    299.99995f, -299.99995f, 0.00005f, -0.00005f, 0.00015f,
+                                    1.23456f, -17.5f, 1e6f, -1e6f, inf, -inf, nan, 1e-40f};
+  int checked = 0;
+  for (float u : volts) {
+    for (uint16_t tick : {uint16_t(0), uint16_t(1), uint16_t(0x8000), uint16_t(0xFFFF)}) {
+      for (uint8_t drive : {uint8_t(0), uint8_t(1), uint8_t(7)}) {
+        for (uint8_t c : {uint8_t(0), uint8_t(1), uint8_t(14), uint8_t(15), uint8_t(16)}) {
+          vsv_codec_cmd_t in{tick, drive, u};
+          vsv_can_frame_t fg{}, ff{};
+          std::memset(&fg, 0xA5, sizeof fg);
+          std::memset(&ff, 0xA5, sizeof ff);
+          vsv_e2e_tx_t tg{c}, tf{c};
+          const int32_t rg = vsv_codec_encode_cmd(&in, &tg, &fg);
+          const int32_t rf = vsv_codec_encode_cmd_fast(&in, &tf, &ff);
+          EXPECT_EQ(rf, rg) << "u " << u << " counter " << int(c);
+          EXPECT_EQ(tf.counter, tg.counter);
+          EXPECT_EQ(std::memcmp(&ff, &fg, sizeof ff), 0) << "u " << u << " tick " << tick;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  vsv_codec_cmd_t in{1u, 1u, 1.0f};
+  vsv_e2e_tx_t tx{0};
+  vsv_can_frame_t f{};
+  EXPECT_EQ(vsv_codec_encode_cmd_fast(nullptr, &tx, &f), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_encode_cmd_fast(&in, nullptr, &f), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_encode_cmd_fast(&in, &tx, nullptr), VSV_E_NULL);
+}
