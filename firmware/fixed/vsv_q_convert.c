@@ -315,7 +315,7 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   int32_t rc;
   const int32_t Y = VSV_QF_Y_M, V = VSV_QF_V_M_S, A = VSV_QF_A_M_S2, J = VSV_QF_J_M_S3;
   const int32_t F = VSV_QF_FORCE_N, FD = VSV_QF_FDOT_N_S, W = VSV_QF_OMEGA_RAD_S;
-  const int32_t WD = VSV_QF_WDOT, U = VSV_QF_VOLT_V, Z11 = VSV_QF_Z11, Z12 = VSV_QF_Z12;
+  const int32_t WD = VSV_QF_WDOT, U = VSV_QF_VOLT_V;
   const int32_t SG = VSV_QF_SIGMA, RV = VSV_QF_RECIP_V;
   if (f == NULL || q == NULL) return VSV_E_NULL;
   rc = vsv_rc_init(f, &tmp);
@@ -339,41 +339,34 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   q->equal_areas = (f->S1_m2 == f->S2_m2) ? 1u : 0u;
   g0 = q->equal_areas ? f->kq_m3_rad / f->S1_m2 : f->kq_m3_rad * (a + b) / den0;
   r = q->equal_areas ? 0.0f : (f->S2_m2 - f->S1_m2) / den0;
-  TRY_GAIN16(g0, WD, A, &q->g_acc, VSV_RC_F_KQ);
   TRY_GAIN16(1.0f / (f->mass_kg * g0), F, WD, &q->g_inv_mg, VSV_RC_F_KQ);
   TRY_GAIN16(r, Y, 28, &q->g_r, VSV_RC_F_S2);
   TRY_SIG(f->stroke_m, Y, &q->stroke, VSV_RC_F_STROKE);
   TRY_SIG(f->load_f0_n, F, &q->f0, VSV_RC_F_LOAD_F0);
   TRY_SIG(f->load_y0_m, Y, &q->load_y0, VSV_RC_F_LOAD_Y0);
   TRY_GAIN16(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
-  TRY_GAIN16(f->load_c_ns_m, V, F, &q->g_load_c, VSV_RC_F_LOAD_C);
+  TRY_GAIN16(f->Bp_ns_m + f->load_c_ns_m, V, F, &q->g_bpc_v, VSV_RC_F_BP);
   c_kq_s = f->pump_torque_coupling * f->kq_m3_rad / s_bar;
-  TRY_GAIN16(f->km_nm_v / f->Ja_kgm2, U, WD, &q->g_wdot_u, VSV_RC_F_KM);
-  TRY_GAIN16(f->Bm_nms_rad / f->Ja_kgm2, W, WD, &q->g_wdot_w, VSV_RC_F_BM);
-  TRY_GAIN16(c_kq_s / f->Ja_kgm2, F, WD, &q->g_wdot_x2, VSV_RC_F_COUPLING);
+  /* a = g0 wdot, one gain per input (the products formed in float, one rounding) */
+  TRY_GAIN16(g0 * (f->km_nm_v / f->Ja_kgm2), U, A, &q->g_am_u, VSV_RC_F_KM);
+  TRY_GAIN16(g0 * (f->Bm_nms_rad / f->Ja_kgm2), W, A, &q->g_am_w, VSV_RC_F_BM);
+  TRY_GAIN16(g0 * (c_kq_s / f->Ja_kgm2), F, A, &q->g_am_x2, VSV_RC_F_COUPLING);
   TRY_GAIN16(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
-  TRY_GAIN16(f->Bp_ns_m, V, F, &q->g_bp_v, VSV_RC_F_BP);
-  TRY_GAIN16(f->mass_kg, Y, Z11, &q->m_y, VSV_RC_F_MASS);
-  TRY_GAIN16(f->mass_kg, V, Z12, &q->m_v, VSV_RC_F_MASS);
-  /* loop 1 */
-  TRY_GAIN16(2.0f * p12 * rho1 / f->eps1, Z11, SG, &q->g_s1_x11, VSV_RC_F_EPS1);
-  TRY_GAIN16(2.0f * p22 * rho1 / f->eps1, Z12, SG, &q->g_s1_x12, VSV_RC_F_EPS1);
+  /* loop 1: x11 = m e_y, x12 = m e_v folded into the gains; gains sharing an input merged */
+  TRY_GAIN16(2.0f * p12 * rho1 / f->eps1 * f->mass_kg, Y, SG, &q->g_s1_ey, VSV_RC_F_EPS1);
+  TRY_GAIN16(2.0f * p22 * rho1 / f->eps1 * f->mass_kg, V, SG, &q->g_s1_ev, VSV_RC_F_EPS1);
   TRY_SIG(rho1, F, &q->rho1, VSV_RC_F_EPS1);
   TRY_GAIN16(rho1, SG, F + 2, &q->g_rho1_s, VSV_RC_F_EPS1);
-  TRY_GAIN16(-2.0f * f->beta1 * p12, Z11, F, &q->g_u21_x11, VSV_RC_F_BETA1);
-  TRY_GAIN16(-2.0f * f->beta1 * p22, Z12, F, &q->g_u21_x12, VSV_RC_F_BETA1);
-  TRY_GAIN16(f->k11, Z11, F, &q->g_k11_x11, VSV_RC_F_K11);
-  TRY_GAIN16(f->k12, Z12, F, &q->g_k12_x12, VSV_RC_F_K12);
-  /* u1' */
+  TRY_GAIN16(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, Y, F, &q->g_fb_ey, VSV_RC_F_K11);
+  TRY_GAIN16(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, V, F, &q->g_fb_ev, VSV_RC_F_K12);
+  /* A' (u1' only in vsv_rc_q_u1_dot) */
   ksl = rho1 * rho1 * (0.5f * 3.14159265358979f / f->eps1);
   TRY_GAIN16(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
   TRY_GAIN16(f->Bp_ns_m + f->load_c_ns_m, A, FD, &q->g_bpc_acc, VSV_RC_F_LOAD_C);
   TRY_GAIN16(f->load_k_n_m, V, FD, &q->g_k_v, VSV_RC_F_LOAD_K);
-  TRY_GAIN16(f->k11, Z12, FD, &q->g_k11_x12, VSV_RC_F_K11);
-  TRY_GAIN16(f->k12 * f->mass_kg, A, FD, &q->g_k12m_edd, VSV_RC_F_K12);
-  TRY_GAIN16(2.0f * f->beta1 * p12, Z12, FD, &q->g_b1_x12, VSV_RC_F_BETA1);
-  TRY_GAIN16(2.0f * f->beta1 * p22 * f->mass_kg, A, FD, &q->g_b1_edd, VSV_RC_F_BETA1);
-  TRY_GAIN16(2.0f * p12 * ksl, Z12, FD, &q->g_sl_x12, VSV_RC_F_EPS1);
+  TRY_GAIN16(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, V, FD, &q->g_ad_ev, VSV_RC_F_K11);
+  TRY_GAIN16(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, A, FD, &q->g_ad_edd, VSV_RC_F_K12);
+  TRY_GAIN16(2.0f * p12 * ksl * f->mass_kg, V, FD, &q->g_sl_ev, VSV_RC_F_EPS1);
   TRY_GAIN16(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
   TRY_GAIN16(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
   /* loop 2 */

@@ -19,35 +19,31 @@ static int fast_ok(vsv_q_gain_t g) { return (g.k >= -32767 && g.k <= 32767 && g.
 static int32_t add3(int32_t a, int32_t b, int32_t c) { return vsv_q_add(vsv_q_add(a, b), c); }
 
 int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
-  vsv_rc_q_diag_t z = {0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}};
+  vsv_rc_q_diag_t z = {0, 0, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}};
   if (cfg == NULL || st == NULL) return VSV_E_NULL;
   st->magic = 0u;
-  if (!gain_pos(cfg->g_acc) || !gain_pos(cfg->g_inv_mg) || cfg->equal_areas > 1u ||
-      !gain_ok(cfg->g_r)) {
+  if (!gain_pos(cfg->g_inv_mg) || cfg->equal_areas > 1u || !gain_ok(cfg->g_r)) {
     return CFG_ERR(VSV_RC_F_KQ);
   }
   if (cfg->stroke <= 0) return CFG_ERR(VSV_RC_F_STROKE);
-  if (!gain_ok(cfg->g_load_k)) return CFG_ERR(VSV_RC_F_LOAD_K);
-  if (!gain_ok(cfg->g_load_c) || !gain_ok(cfg->g_k_v) || !gain_ok(cfg->g_bpc_acc)) {
-    return CFG_ERR(VSV_RC_F_LOAD_C);
+  if (!gain_ok(cfg->g_load_k) || !gain_ok(cfg->g_k_v)) return CFG_ERR(VSV_RC_F_LOAD_K);
+  if (!gain_ok(cfg->g_bpc_acc)) return CFG_ERR(VSV_RC_F_LOAD_C);
+  if (!gain_ok(cfg->g_bpc_v)) return CFG_ERR(VSV_RC_F_BP);
+  if (!gain_pos(cfg->g_am_u) || !gain_pos(cfg->g_b3_du)) return CFG_ERR(VSV_RC_F_KM);
+  if (!gain_ok(cfg->g_am_w) || !gain_ok(cfg->g_uk_w)) return CFG_ERR(VSV_RC_F_BM);
+  if (!gain_ok(cfg->g_am_x2) || !gain_ok(cfg->g_uk_x2)) return CFG_ERR(VSV_RC_F_COUPLING);
+  if (!gain_pos(cfg->g_m_acc) || !gain_pos(cfg->g_jerk)) return CFG_ERR(VSV_RC_F_MASS);
+  if (cfg->g_fb_ey.k >= 0 || !gain_ok(cfg->g_fb_ey) || cfg->g_ad_ev.k >= 0 ||
+      !gain_ok(cfg->g_ad_ev)) {
+    return CFG_ERR(VSV_RC_F_K11); /* -(k11 + 2 beta1 p12) m < 0 */
   }
-  if (!gain_pos(cfg->g_wdot_u) || !gain_pos(cfg->g_b3_du)) return CFG_ERR(VSV_RC_F_KM);
-  if (!gain_ok(cfg->g_wdot_w) || !gain_ok(cfg->g_uk_w)) return CFG_ERR(VSV_RC_F_BM);
-  if (!gain_ok(cfg->g_wdot_x2) || !gain_ok(cfg->g_uk_x2)) return CFG_ERR(VSV_RC_F_COUPLING);
-  if (!gain_pos(cfg->g_m_acc) || !gain_pos(cfg->m_y) || !gain_pos(cfg->m_v) ||
-      !gain_pos(cfg->g_jerk)) {
-    return CFG_ERR(VSV_RC_F_MASS);
+  if (cfg->g_fb_ev.k >= 0 || !gain_ok(cfg->g_fb_ev) || cfg->g_ad_edd.k >= 0 ||
+      !gain_ok(cfg->g_ad_edd)) {
+    return CFG_ERR(VSV_RC_F_K12); /* -(k12 + 2 beta1 p22) m < 0 */
   }
-  if (!gain_ok(cfg->g_bp_v)) return CFG_ERR(VSV_RC_F_BP);
-  if (!gain_pos(cfg->g_k11_x11) || !gain_pos(cfg->g_k11_x12)) return CFG_ERR(VSV_RC_F_K11);
-  if (!gain_pos(cfg->g_k12_x12) || !gain_pos(cfg->g_k12m_edd)) return CFG_ERR(VSV_RC_F_K12);
-  if (!gain_ok(cfg->g_s1_x11) || !gain_ok(cfg->g_s1_x12) || !gain_ok(cfg->g_sl_x12) ||
+  if (!gain_ok(cfg->g_s1_ey) || !gain_ok(cfg->g_s1_ev) || !gain_ok(cfg->g_sl_ev) ||
       !gain_ok(cfg->g_sl_edd) || cfg->rho1 < 0) {
     return CFG_ERR(VSV_RC_F_EPS1);
-  }
-  if (cfg->g_u21_x11.k >= 0 || !gain_ok(cfg->g_u21_x11) || !gain_pos(cfg->g_b1_x12) ||
-      !gain_ok(cfg->g_u21_x12) || !gain_ok(cfg->g_b1_edd)) {
-    return CFG_ERR(VSV_RC_F_BETA1);
   }
   if (!gain_ok(cfg->g_s2_z2) || cfg->rho2 < 0) return CFG_ERR(VSV_RC_F_EPS2);
   if (!gain_ok(cfg->g_u22_z2) || cfg->g_u22_z2.k > 0) return CFG_ERR(VSV_RC_F_BETA2);
@@ -61,14 +57,12 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (!gain_pos(cfg->g_twl)) return CFG_ERR(VSV_RC_F_WL);
   {
     const vsv_q_gain_t all[] = {
-        cfg->g_acc, cfg->g_inv_mg, cfg->g_r, cfg->g_load_k, cfg->g_load_c, cfg->g_wdot_u,
-        cfg->g_wdot_w, cfg->g_wdot_x2, cfg->g_m_acc, cfg->g_bp_v, cfg->m_y, cfg->m_v,
-        cfg->g_s1_x11, cfg->g_s1_x12, cfg->g_rho1_s, cfg->g_u21_x11, cfg->g_u21_x12,
-        cfg->g_k11_x11, cfg->g_k12_x12, cfg->g_jerk, cfg->g_bpc_acc, cfg->g_k_v, cfg->g_k11_x12,
-        cfg->g_k12m_edd, cfg->g_b1_x12, cfg->g_b1_edd, cfg->g_sl_x12, cfg->g_sl_edd,
-        cfg->g_half_t_u1d, cfg->g_s2_z2, cfg->g_rho2_s, cfg->g_u22_z2, cfg->g_uk_w,
-        cfg->g_uk_u2d, cfg->g_uk_x2, cfg->g_uk_z3, cfg->g_rho3_u, cfg->g_t3_z3, cfg->g_b3_du,
-        cfg->g_t_u2d, cfg->g_twl};
+        cfg->g_inv_mg, cfg->g_r, cfg->g_load_k, cfg->g_bpc_v, cfg->g_am_u, cfg->g_am_w,
+        cfg->g_am_x2, cfg->g_m_acc, cfg->g_s1_ey, cfg->g_s1_ev, cfg->g_rho1_s, cfg->g_fb_ey,
+        cfg->g_fb_ev, cfg->g_jerk, cfg->g_bpc_acc, cfg->g_k_v, cfg->g_ad_ev, cfg->g_ad_edd,
+        cfg->g_sl_ev, cfg->g_sl_edd, cfg->g_half_t_u1d, cfg->g_s2_z2, cfg->g_rho2_s,
+        cfg->g_u22_z2, cfg->g_uk_w, cfg->g_uk_u2d, cfg->g_uk_x2, cfg->g_uk_z3, cfg->g_rho3_u,
+        cfg->g_t3_z3, cfg->g_b3_du, cfg->g_t_u2d, cfg->g_twl};
     uint32_t i;
     for (i = 0u; i < (uint32_t)(sizeof all / sizeof all[0]); i++) {
       if (!fast_ok(all[i])) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
@@ -110,8 +104,8 @@ static int32_t is_sat(int32_t x) { return (x == INT32_MAX || x == INT32_MIN) ? 1
 
 int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
                       const vsv_law_in_q_t *in, int32_t *u_out) {
-  int32_t den, ff, wdot, a_model, d_meas, dhat;
-  int32_t x11, x12, s1, u11, u21, u1, mm, aa, edd, cos1, t_b, t_s, a_dot, u1_dot;
+  int32_t den, m0, a_model, d_meas, dhat;
+  int32_t e_y, e_v, s1, u11, u1, aa, edd, cos1, t_s, a_dot;
   int32_t z2, s2, u12, u22, f2, u2_dot, z3, u_known, rho3, t3, s3, u13, u, u_sat, u2n, dhn;
   if (cfg == NULL || st == NULL || in == NULL || u_out == NULL) return VSV_E_NULL;
   if (st->magic != VSV_RC_Q_MAGIC) return VSV_E_STATE;
@@ -122,19 +116,17 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
     den = vsv_q_add(Q28_ONE, ap(cfg->g_r, vsv_q_clamp(in->y, 0, cfg->stroke)));
     if (den <= 0) return VSV_E_RANGE;
   }
-  ff = add3(cfg->f0, ap(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), ap(cfg->g_load_c, in->ydot));
+  /* M0 = Bp v + ff = f0 + k (y - y0) + (Bp + c) v: formed once, used by d_meas and M */
+  m0 = add3(cfg->f0, ap(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), ap(cfg->g_bpc_v, in->ydot));
 
   /* modelled rod acceleration (rigid fluid: y'' = G w') from the last applied voltage */
-  wdot = vsv_q_sub(vsv_q_sub(ap(cfg->g_wdot_u, st->u_prev), ap(cfg->g_wdot_w, in->omega)),
-                   ap(cfg->g_wdot_x2, in->force));
   a_model = 0;
   if (st->started != 0u) {
-    a_model = ap(cfg->g_acc, wdot);
+    a_model = vsv_q_sub(vsv_q_sub(ap(cfg->g_am_u, st->u_prev), ap(cfg->g_am_w, in->omega)),
+                        ap(cfg->g_am_x2, in->force));
     if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
   }
-  d_meas = vsv_q_sub(vsv_q_sub(vsv_q_sub(in->force, ap(cfg->g_m_acc, a_model)),
-                               ap(cfg->g_bp_v, in->ydot)),
-                     ff);
+  d_meas = vsv_q_sub(vsv_q_sub(in->force, ap(cfg->g_m_acc, a_model)), m0);
   if (st->started == 0u) {
     st->u2 = in->omega;
     st->dhat = d_meas;
@@ -142,28 +134,25 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   }
   dhat = st->dhat;
 
-  /* ---- loop 1: virtual force u1 [N] ---- */
-  x11 = ap(cfg->m_y, vsv_q_sub(in->y, in->ref.yd));
-  x12 = ap(cfg->m_v, vsv_q_sub(in->ydot, in->ref.yd_dot));
-  s1 = vsv_q_add(ap(cfg->g_s1_x11, x11), ap(cfg->g_s1_x12, x12));
+  /* ---- loop 1: virtual force u1 [N]; x11 = m e_y, x12 = m e_v live in the gains ---- */
+  e_y = vsv_q_sub(in->y, in->ref.yd);
+  e_v = vsv_q_sub(in->ydot, in->ref.yd_dot);
+  s1 = vsv_q_add(ap(cfg->g_s1_ey, e_y), ap(cfg->g_s1_ev, e_v));
   u11 = boundary(s1, cfg->rho1, ap(cfg->g_rho1_s, s1), 0);
   cos1 = boundary_cos(s1);
-  u21 = vsv_q_add(ap(cfg->g_u21_x11, x11), ap(cfg->g_u21_x12, x12));
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
    * part: feedforward m yd'' plus loop-1 feedback). In integers (M + A) - M == A exactly, so
-   * loop 2 uses A itself (the float law forms u1 - M). */
-  mm = add3(ap(cfg->g_bp_v, in->ydot), ff, dhat);
-  aa = vsv_q_sub(ap(cfg->g_m_acc, in->ref.yd_ddot), ap(cfg->g_k11_x11, x11));
-  aa = add3(aa, vsv_q_neg(ap(cfg->g_k12_x12, x12)), vsv_q_add(u11, u21));
-  u1 = vsv_q_add(mm, aa);
+   * loop 2 uses A itself (the float law forms u1 - M). The feedback gains are merged:
+   * -k11 x11 - beta1 2 p12 x11 = g_fb_ey e_y, the same for x12. */
+  aa = add3(ap(cfg->g_m_acc, in->ref.yd_ddot), ap(cfg->g_fb_ey, e_y), ap(cfg->g_fb_ev, e_v));
+  aa = vsv_q_add(aa, u11);
+  u1 = vsv_q_add(vsv_q_add(m0, dhat), aa);
 
-  /* analytic u1' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
+  /* analytic A' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
   edd = vsv_q_sub(a_model, in->ref.yd_ddot);
-  t_b = vsv_q_add(ap(cfg->g_b1_x12, x12), ap(cfg->g_b1_edd, edd));    /* beta1 phi1' */
-  t_s = vsv_q_mul_q15(vsv_q_add(ap(cfg->g_sl_x12, x12), ap(cfg->g_sl_edd, edd)), cos1);
-  a_dot = vsv_q_sub(ap(cfg->g_jerk, in->ref.yd_dddot), ap(cfg->g_k11_x12, x12));
-  a_dot = add3(a_dot, vsv_q_neg(ap(cfg->g_k12m_edd, edd)), vsv_q_neg(vsv_q_add(t_s, t_b)));
-  u1_dot = add3(ap(cfg->g_bpc_acc, a_model), ap(cfg->g_k_v, in->ydot), a_dot);
+  t_s = vsv_q_mul_q15(vsv_q_add(ap(cfg->g_sl_ev, e_v), ap(cfg->g_sl_edd, edd)), cos1);
+  a_dot = add3(ap(cfg->g_jerk, in->ref.yd_dddot), ap(cfg->g_ad_ev, e_v), ap(cfg->g_ad_edd, edd));
+  a_dot = vsv_q_sub(a_dot, t_s);
 
   /* ---- loop 2: force error -> rod-force target f2 -> virtual speed rate u2' ---- */
   z2 = vsv_q_sub(in->force, u1);
@@ -196,7 +185,9 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   st->u_prev = u_sat;
 
   st->diag.u1 = u1;
-  st->diag.u1_dot = u1_dot;
+  st->diag.a_model = a_model;
+  st->diag.a_dot = a_dot;
+  st->diag.ydot = in->ydot;
   st->diag.u2 = st->u2;
   st->diag.z2 = z2;
   st->diag.z3 = z3;
@@ -212,6 +203,11 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
 
 void vsv_rc_q_notify_output(vsv_rc_q_state_t *st, int32_t u_applied) {
   if (st != NULL) st->u_prev = u_applied;
+}
+
+int32_t vsv_rc_q_u1_dot(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st) {
+  if (cfg == NULL || st == NULL) return 0;
+  return add3(ap(cfg->g_bpc_acc, st->diag.a_model), ap(cfg->g_k_v, st->diag.ydot), st->diag.a_dot);
 }
 
 int vsv_rc_q_in_boundary_layer(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st) {

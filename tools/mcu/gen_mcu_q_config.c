@@ -49,16 +49,15 @@ static const field_t k_est[] = {
     FG(vsv_vel_est_q_config_t, tick),   FG(vsv_vel_est_q_config_t, tick_l2)};
 #define R(kind, f) kind(vsv_rc_q_config_t, f)
 static const field_t k_rc[] = {
-    R(FU, equal_areas), R(FG, g_acc),       R(FG, g_inv_mg),   R(FG, g_r),        R(FI, stroke),
-    R(FI, f0),          R(FI, load_y0),     R(FG, g_load_k),   R(FG, g_load_c),   R(FG, g_wdot_u),
-    R(FG, g_wdot_w),    R(FG, g_wdot_x2),   R(FG, g_m_acc),    R(FG, g_bp_v),     R(FG, m_y),
-    R(FG, m_v),         R(FG, g_s1_x11),    R(FG, g_s1_x12),   R(FI, rho1),       R(FG, g_rho1_s),
-    R(FG, g_u21_x11),   R(FG, g_u21_x12),   R(FG, g_k11_x11),  R(FG, g_k12_x12),  R(FG, g_jerk),
-    R(FG, g_bpc_acc),   R(FG, g_k_v),       R(FG, g_k11_x12),  R(FG, g_k12m_edd), R(FG, g_b1_x12),
-    R(FG, g_b1_edd),    R(FG, g_sl_x12),    R(FG, g_sl_edd),   R(FG, g_half_t_u1d), R(FG, g_s2_z2),
-    R(FI, rho2),        R(FG, g_rho2_s),    R(FG, g_u22_z2),   R(FG, g_uk_w),     R(FG, g_uk_u2d),
-    R(FG, g_uk_x2),     R(FG, g_uk_z3),     R(FI, rho3_0),     R(FG, g_rho3_u),   R(FG, g_t3_z3),
-    R(FI, u_max),       R(FG, g_b3_du),     R(FG, g_t_u2d),    R(FG, g_twl)};
+    R(FU, equal_areas), R(FG, g_inv_mg),  R(FG, g_r),       R(FI, stroke),   R(FI, f0),
+    R(FI, load_y0),     R(FG, g_load_k),  R(FG, g_bpc_v),   R(FG, g_am_u),   R(FG, g_am_w),
+    R(FG, g_am_x2),     R(FG, g_m_acc),   R(FG, g_s1_ey),   R(FG, g_s1_ev),  R(FI, rho1),
+    R(FG, g_rho1_s),    R(FG, g_fb_ey),   R(FG, g_fb_ev),   R(FG, g_jerk),   R(FG, g_bpc_acc),
+    R(FG, g_k_v),       R(FG, g_ad_ev),   R(FG, g_ad_edd),  R(FG, g_sl_ev),  R(FG, g_sl_edd),
+    R(FG, g_half_t_u1d), R(FG, g_s2_z2),  R(FI, rho2),      R(FG, g_rho2_s), R(FG, g_u22_z2),
+    R(FG, g_uk_w),      R(FG, g_uk_u2d),  R(FG, g_uk_x2),   R(FG, g_uk_z3),  R(FI, rho3_0),
+    R(FG, g_rho3_u),    R(FG, g_t3_z3),   R(FI, u_max),     R(FG, g_b3_du),  R(FG, g_t_u2d),
+    R(FG, g_twl)};
 #undef R
 static const field_t k_smc[] = {
     FG(vsv_smc_q_config_t, m_y), FG(vsv_smc_q_config_t, m_v), FG(vsv_smc_q_config_t, ks2),

@@ -55,19 +55,35 @@ static inline int32_t vsv_q_sat64(int64_t x) {
  *  Exact when no saturation. Saturates: yes. 32-bit only (the wrapped sum is formed in
  *  unsigned arithmetic, where wrapping is defined, and overflow is detected from the signs:
  *  ~6 instructions on Cortex-M0+, no 64-bit arithmetic). Converting the unsigned sum back to
- *  int32_t relies on GCC/Clang's modulo conversion (implementation-defined in C99, 6.3.1.3). */
+ *  int32_t relies on GCC/Clang's modulo conversion (implementation-defined in C99, 6.3.1.3).
+ *  With GCC/Clang (>= 5) the overflow comes from __builtin_add_overflow instead: the same
+ *  results (the precision table and the bit-exact replays check it), but the compiler uses the
+ *  add's own V flag (adds + bvs on Cortex-M0+: small enough that -Os inlines it). */
 static inline int32_t vsv_q_add(int32_t a, int32_t b) {
+#if defined(__GNUC__) && (__GNUC__ >= 5)
+  /* GCC/Clang: the overflow flag of the add itself (Cortex-M0+: adds + bvs, inlined) */
+  int32_t r;
+  if (__builtin_add_overflow(a, b, &r)) return (a < 0) ? INT32_MIN : INT32_MAX;
+  return r;
+#else
   int32_t r = (int32_t)((uint32_t)a + (uint32_t)b);
   if (((a ^ r) & (b ^ r)) < 0) return (a < 0) ? INT32_MIN : INT32_MAX;
   return r;
+#endif
 }
 
 /** Saturating subtraction a - b. Formats: a, b and the result share one Q-format.
  *  Exact when no saturation. Saturates: yes. 32-bit only, as vsv_q_add. */
 static inline int32_t vsv_q_sub(int32_t a, int32_t b) {
+#if defined(__GNUC__) && (__GNUC__ >= 5)
+  int32_t r;
+  if (__builtin_sub_overflow(a, b, &r)) return (a < 0) ? INT32_MIN : INT32_MAX;
+  return r;
+#else
   int32_t r = (int32_t)((uint32_t)a - (uint32_t)b);
   if (((a ^ b) & (a ^ r)) < 0) return (a < 0) ? INT32_MIN : INT32_MAX;
   return r;
+#endif
 }
 
 /** Saturating negation: -INT32_MIN gives INT32_MAX. Format unchanged. */
@@ -179,18 +195,20 @@ static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
  * Overflow: none for s >= 16 (|p / 2^16| <= 2^30 + 2^15); for s < 16 the result SATURATES.
  */
 static inline int32_t vsv_q_mul_fast(int32_t x, int32_t k, uint32_t s) {
-  int32_t hi = (x >> 16) * k;                             /* |.| <= 2^30 */
+  int32_t hi = (x >> 16) * k;                             /* |.| <= 2^15 32767 < 2^30 */
   int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * k;      /* |.| < 2^31 */
-  int32_t q = hi + (lo >> 16);                            /* floor(p / 2^16) */
-  uint32_t f = (uint32_t)lo & 0xFFFFu;                    /* p mod 2^16 */
-  uint32_t n;
-  if (s == 16u) return q + (int32_t)((f + 0x8000u) >> 16);
-  if (s > 16u) {
-    /* floor((p + 2^(s-1)) / 2^s) == floor((q + 2^(s-17)) / 2^(s-16)) */
-    return (q + ((int32_t)1 << (s - 17u))) >> (s - 16u);
+  int32_t q, n;
+  uint32_t f;
+  if (s >= 16u) {
+    /* floor(p / 2^15) = 2 hi + floor(lo / 2^15) exactly (|.| <= 2^31 - 2^16: no overflow for
+     * |k| <= 32767); round(p / 2^s) = (floor(p / 2^(s-1)) + 1) >> 1 (nested floors): no
+     * rounding constant, ~11 instructions on Cortex-M0+ */
+    return (((2 * hi + (lo >> 15)) >> (s - 16u)) + 1) >> 1;
   }
   /* s < 16: q 2^n + round(f / 2^s), n = 16 - s, saturating */
-  n = 16u - s;
+  q = hi + (lo >> 16);                                    /* floor(p / 2^16) */
+  f = (uint32_t)lo & 0xFFFFu;                             /* p mod 2^16 */
+  n = 16 - (int32_t)s;
   if (q < (INT32_MIN >> n)) return INT32_MIN;
   if (q >= (INT32_MAX >> n)) { /* rare: decide exactly in 64 bits */
     return vsv_q_sat64((int64_t)q * ((int64_t)1 << n) +

@@ -8,14 +8,18 @@
  *
  * Equations (float names; every constant product is one configuration gain):
  *   wdot = (km u_prev - Bm w - c kq x2 / S)/Ja,  a = G(y) wdot (0 on the first tick)
- *   d_meas = x2 - m a - Bp v - ff,  ff = f0 + k (y - y0) + c_l v
- *   x11 = m (y - yd),  x12 = m (v - yd')
+ *          (one gain per input: g0 km/Ja, g0 Bm/Ja, g0 c kq/(S Ja))
+ *   d_meas = x2 - m a - M0,  M0 = Bp v + ff = f0 + k (y - y0) + (Bp + c_l) v (formed once)
+ *   x11 = m (y - yd),  x12 = m (v - yd')   (m folded into every gain that reads them)
  *   sigma1 = mu1/eps1 = (2 rho1/eps1)(p12 x11 + p22 x12)
  *   u1  = M + A,  M = Bp v + ff + dhat,
  *         A = m yd'' - k11 x11 - k12 x12 + B(sigma1) rho1 - beta1 phi1
  *   A'  = m yd''' - k11 x12 - k12 m edd
  *         - (rho1^2 pi/(2 eps1) cos(pi sigma1/2) [inside] + beta1) 2 (p12 x12 + p22 m edd)
- *   u1' = (Bp + c_l) a + k v + A'   (diagnostic)
+ *   u1' = (Bp + c_l) a + k v + A'   (diagnostic, not in the tick: vsv_rc_q_u1_dot)
+ *   gains that read the same signal are merged: in A, -(k11 + 2 beta1 p12) m on e_y and
+ *   -(k12 + 2 beta1 p22) m on e_v; in A', -(k11 + 2 beta1 p12) m on e_v and -(k12 + 2 beta1 p22) m
+ *   on edd (the docs' "merge gains sharing an input"; one rounding instead of two)
  *   z2 = x2 - u1,  sigma2 = 2 p2 rho2 z2 / eps2
  *   f2 = A + T/2 A' + B(sigma2) rho2 - 2 beta2 p2 z2,  u2' = f2/(m G(y))
  *        (the float law writes u1 - M for A; in integers the two are equal, A is used)
@@ -37,9 +41,10 @@
  * edge of their formats) returns VSV_E_RANGE, the twin of the float law's non-finite check:
  * vsv_controller_q turns it into VSV_STATUS_FAULT_INTERNAL and 0 V.
  *
- * Cost per tick (RC law only): ~45 rounding 32x32->64 multiplies (each a __aeabi_lmul call and a
- * variable 64-bit shift on Cortex-M0+), 2 sines (7 multiplies each), no division for equal
- * areas (two with S1 != S2). State: 4 words. Ownership/threads: as vsv_rc.h.
+ * Gains: 16-bit mantissas on the two-MULS vsv_q_mul_fast (init rejects any other), one
+ * 64-bit product (sigma3 = t3 rho3). Cost per tick (RC law only) on Cortex-M0+: 31 fast
+ * multiplies, 3 sines, no division for equal areas (two with S1 != S2); measured figures in
+ * docs/fixed-point.md. State: 4 words + diagnostics. Ownership/threads: as vsv_rc.h.
  */
 #ifndef VSV_RC_Q_H
 #define VSV_RC_Q_H
@@ -58,42 +63,34 @@ extern "C" {
 typedef struct {
   /* flow gain G(y) = g0 / (1 + r y) (r = 0 for S1 == S2) */
   uint32_t equal_areas;       /**< 1: r = 0, no division */
-  vsv_q_gain_t g_acc;         /**< g0: wdot Q16 -> a Q23 */
   vsv_q_gain_t g_inv_mg;      /**< 1/(m g0): f2 Q12 -> u2' Q16 */
   vsv_q_gain_t g_r;           /**< r: y Q31 -> Q28 (1 + r y in Q3.28) */
   int32_t stroke;             /**< l, Q0.31 m (y clamp of G) */
-  /* load model ff = f0 + k (y - y0) + c v */
+  /* load model ff = f0 + k (y - y0) + c v, merged with the viscous term: M0 = ff + Bp v */
   int32_t f0;                 /**< Q19.12 N */
   int32_t load_y0;            /**< Q0.31 m */
   vsv_q_gain_t g_load_k;      /**< k: Q31 m -> Q12 N */
-  vsv_q_gain_t g_load_c;      /**< c: Q27 m/s -> Q12 N */
-  /* motor model */
-  vsv_q_gain_t g_wdot_u;      /**< km/Ja: u Q17 -> wdot Q16 */
-  vsv_q_gain_t g_wdot_w;      /**< Bm/Ja: w Q19 -> Q16 */
-  vsv_q_gain_t g_wdot_x2;     /**< c kq/(S Ja): x2 Q12 -> Q16 */
+  vsv_q_gain_t g_bpc_v;       /**< Bp + c: v Q27 -> Q12 N */
+  /* modelled acceleration a = g0 (km u_prev - Bm w - c kq x2 / S)/Ja (merged products) */
+  vsv_q_gain_t g_am_u;        /**< g0 km/Ja: u Q17 -> a Q23 */
+  vsv_q_gain_t g_am_w;        /**< g0 Bm/Ja: w Q19 -> a Q23 */
+  vsv_q_gain_t g_am_x2;       /**< g0 c kq/(S Ja): x2 Q12 -> a Q23 */
   /* rigid-body terms */
   vsv_q_gain_t g_m_acc;       /**< m: Q23 -> Q12 N */
-  vsv_q_gain_t g_bp_v;        /**< Bp: Q27 -> Q12 N */
-  vsv_q_gain_t m_y;           /**< m: Q31 -> x11 Q27 */
-  vsv_q_gain_t m_v;           /**< m: Q27 -> x12 Q25 */
-  /* loop 1 */
-  vsv_q_gain_t g_s1_x11;      /**< 2 p12 rho1/eps1: Q27 -> sigma Q28 */
-  vsv_q_gain_t g_s1_x12;      /**< 2 p22 rho1/eps1: Q25 -> Q28 */
+  /* loop 1 (x11 = m e_y, x12 = m e_v folded into the gains: e_y = y - yd, e_v = v - yd') */
+  vsv_q_gain_t g_s1_ey;       /**< 2 p12 m rho1/eps1: e_y Q31 -> sigma Q28 */
+  vsv_q_gain_t g_s1_ev;       /**< 2 p22 m rho1/eps1: e_v Q27 -> Q28 */
   int32_t rho1;               /**< Q19.12 N */
   vsv_q_gain_t g_rho1_s;      /**< rho1: sigma Q28 -> rho1 sigma Q17.14 N (boundary layer) */
-  vsv_q_gain_t g_u21_x11;     /**< -2 beta1 p12: Q27 -> Q12 */
-  vsv_q_gain_t g_u21_x12;     /**< -2 beta1 p22: Q25 -> Q12 */
-  vsv_q_gain_t g_k11_x11;     /**< k11: Q27 -> Q12 */
-  vsv_q_gain_t g_k12_x12;     /**< k12: Q25 -> Q12 */
-  /* u1' */
+  vsv_q_gain_t g_fb_ey;       /**< -(k11 + 2 beta1 p12) m: e_y Q31 -> Q12 N */
+  vsv_q_gain_t g_fb_ev;       /**< -(k12 + 2 beta1 p22) m: e_v Q27 -> Q12 N */
+  /* A' (and u1', a diagnostic: vsv_rc_q_u1_dot) */
   vsv_q_gain_t g_jerk;        /**< m: yd''' Q17 -> Q8 N/s */
-  vsv_q_gain_t g_bpc_acc;     /**< Bp + c: Q23 -> Q8 */
-  vsv_q_gain_t g_k_v;         /**< k: Q27 -> Q8 */
-  vsv_q_gain_t g_k11_x12;     /**< k11: Q25 -> Q8 */
-  vsv_q_gain_t g_k12m_edd;    /**< k12 m: Q23 -> Q8 */
-  vsv_q_gain_t g_b1_x12;      /**< 2 beta1 p12: Q25 -> Q8 */
-  vsv_q_gain_t g_b1_edd;      /**< 2 beta1 p22 m: Q23 -> Q8 */
-  vsv_q_gain_t g_sl_x12;      /**< 2 p12 rho1^2 pi/(2 eps1): Q25 -> Q8 */
+  vsv_q_gain_t g_bpc_acc;     /**< Bp + c: Q23 -> Q8 (u1' only) */
+  vsv_q_gain_t g_k_v;         /**< k: Q27 -> Q8 (u1' only) */
+  vsv_q_gain_t g_ad_ev;       /**< -(k11 + 2 beta1 p12) m: e_v Q27 -> Q8 */
+  vsv_q_gain_t g_ad_edd;      /**< -(k12 + 2 beta1 p22) m: edd Q23 -> Q8 */
+  vsv_q_gain_t g_sl_ev;       /**< 2 p12 m rho1^2 pi/(2 eps1): e_v Q27 -> Q8 */
   vsv_q_gain_t g_sl_edd;      /**< 2 p22 m rho1^2 pi/(2 eps1): Q23 -> Q8 */
   vsv_q_gain_t g_half_t_u1d;  /**< T/2: A' Q8 N/s -> Q12 N */
   /* loop 2 */
@@ -118,7 +115,9 @@ typedef struct {
 /** Diagnostics of the last step (twin of vsv_rc_diag_t; mu_i as sigma_i = mu_i / eps_i). */
 typedef struct {
   int32_t u1;         /**< Q19.12 N */
-  int32_t u1_dot;     /**< Q23.8 N/s */
+  int32_t a_model;    /**< modelled rod acceleration a, Q8.23 m/s^2 (for vsv_rc_q_u1_dot) */
+  int32_t a_dot;      /**< A', Q23.8 N/s (for vsv_rc_q_u1_dot) */
+  int32_t ydot;       /**< the tick's velocity input, Q4.27 m/s (for vsv_rc_q_u1_dot) */
   int32_t u2;         /**< Q12.19 rad/s */
   int32_t z2;         /**< Q19.12 N */
   int32_t z3;         /**< Q12.19 rad/s */
@@ -147,6 +146,10 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
 /** The voltage actually applied this tick (Q14.17; 0 on a fault tick): twin of
  *  vsv_rc_notify_output. */
 void vsv_rc_q_notify_output(vsv_rc_q_state_t *st, int32_t u_applied);
+
+/** u1' of the last step, Q23.8 N/s: (Bp + c) a + k v + A' (a diagnostic: it is not needed by
+ *  the law, so the tick leaves it out and this computes it from the stored a, A', v). */
+int32_t vsv_rc_q_u1_dot(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st);
 
 /** 1 if |mu_i| <= eps_i for all three loops in the last step (VSV_STATUS_BOUNDARY_LAYER). */
 int vsv_rc_q_in_boundary_layer(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st);
