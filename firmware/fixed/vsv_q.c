@@ -189,3 +189,16 @@ int32_t vsv_q_sin_hpi_q15(int32_t x_q31) {
   if (r > 32767) r = 32767;
   return (x_q31 < 0) ? -r : r;
 }
+
+/* s < 16 part of vsv_q_mul_fast: q 2^n + round(f / 2^s), n = 16 - s, saturating */
+int32_t vsv_q_mul_fast_lo_shift(int32_t hi, int32_t lo, uint32_t s) {
+  const int32_t q = hi + (lo >> 16);                      /* floor(p / 2^16) */
+  const uint32_t f = (uint32_t)lo & 0xFFFFu;              /* p mod 2^16 */
+  const int32_t n = 16 - (int32_t)((s > 16u) ? 16u : s);
+  const int32_t r = (int32_t)((s == 0u) ? f : ((f + (1u << (s - 1u))) >> s));
+  if (q < (INT32_MIN >> n)) return INT32_MIN;
+  if (q >= (INT32_MAX >> n)) { /* rare: decide exactly in 64 bits */
+    return vsv_q_sat64((int64_t)q * ((int64_t)1 << n) + (int64_t)r);
+  }
+  return q * ((int32_t)1 << n) + r;
+}

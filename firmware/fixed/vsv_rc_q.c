@@ -14,7 +14,9 @@
 static int gain_ok(vsv_q_gain_t g) { return (g.shift <= 62u) ? 1 : 0; }
 static int gain_pos(vsv_q_gain_t g) { return (g.k > 0 && g.shift <= 62u) ? 1 : 0; }
 /* Every RC gain is a 16-bit-mantissa gain with shift <= 46 (checked by init): the fast path. */
-static int32_t ap(vsv_q_gain_t g, int32_t x) { return vsv_q_mul_fast(x, g.k, g.shift); }
+static inline VSV_Q_ALWAYS_INLINE int32_t ap(vsv_q_gain_t g, int32_t x) {
+  return vsv_q_mul_fast(x, g.k, g.shift);
+}
 static int fast_ok(vsv_q_gain_t g) { return (g.k >= -32767 && g.k <= 32767 && g.shift <= 46u) ? 1 : 0; }
 static int32_t add3(int32_t a, int32_t b, int32_t c) { return vsv_q_add(vsv_q_add(a, b), c); }
 

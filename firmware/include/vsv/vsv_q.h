@@ -194,28 +194,26 @@ static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
  *   result = round(p / 2^s), round half up (error <= 0.5 LSB of the output).
  * Overflow: none for s >= 16 (|p / 2^16| <= 2^30 + 2^15); for s < 16 the result SATURATES.
  */
-static inline int32_t vsv_q_mul_fast(int32_t x, int32_t k, uint32_t s) {
+/** The s < 16 part of vsv_q_mul_fast (out of line: it saturates, and is the rarer case).
+ *  hi = (x >> 16) k, lo = (x & 0xffff) k as formed by vsv_q_mul_fast. */
+int32_t vsv_q_mul_fast_lo_shift(int32_t hi, int32_t lo, uint32_t s);
+
+#if defined(__GNUC__)
+#define VSV_Q_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define VSV_Q_ALWAYS_INLINE
+#endif
+
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_fast(int32_t x, int32_t k, uint32_t s) {
   int32_t hi = (x >> 16) * k;                             /* |.| <= 2^15 32767 < 2^30 */
   int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * k;      /* |.| < 2^31 */
-  int32_t q, n;
-  uint32_t f;
   if (s >= 16u) {
     /* floor(p / 2^15) = 2 hi + floor(lo / 2^15) exactly (|.| <= 2^31 - 2^16: no overflow for
      * |k| <= 32767); round(p / 2^s) = (floor(p / 2^(s-1)) + 1) >> 1 (nested floors): no
-     * rounding constant, ~11 instructions on Cortex-M0+ */
+     * rounding constant, ~11 instructions on Cortex-M0+, inlined at every call */
     return (((2 * hi + (lo >> 15)) >> (s - 16u)) + 1) >> 1;
   }
-  /* s < 16: q 2^n + round(f / 2^s), n = 16 - s, saturating */
-  q = hi + (lo >> 16);                                    /* floor(p / 2^16) */
-  f = (uint32_t)lo & 0xFFFFu;                             /* p mod 2^16 */
-  n = 16 - (int32_t)s;
-  if (q < (INT32_MIN >> n)) return INT32_MIN;
-  if (q >= (INT32_MAX >> n)) { /* rare: decide exactly in 64 bits */
-    return vsv_q_sat64((int64_t)q * ((int64_t)1 << n) +
-                       (int64_t)((s == 0u) ? f : ((f + (1u << (s - 1u))) >> s)));
-  }
-  return q * ((int32_t)1 << n) +
-         (int32_t)((s == 0u) ? f : ((f + (1u << (s - 1u))) >> s));
+  return vsv_q_mul_fast_lo_shift(hi, lo, s);
 }
 
 /**
