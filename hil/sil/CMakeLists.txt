@@ -12,6 +12,10 @@ add_library(vsv_sil STATIC
   src/compare.cpp
   src/cli.cpp
   src/controller_config.cpp
+  src/node_setup.cpp
+  src/bus_load.cpp
+  src/link_bus.cpp
+  src/two_nodes.cpp
 )
 target_include_directories(vsv_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsv_sil PUBLIC

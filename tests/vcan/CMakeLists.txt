@@ -60,3 +60,15 @@ add_test(NAME vcan.candump_capture
 add_test(NAME vcan.uml_runner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.sh ${VSV_RUN_IN_UML})
 set_tests_properties(vcan.socketcan_bus vcan.candump_capture vcan.uml_runner PROPERTIES
     LABELS vcan TIMEOUT 120)
+
+# --- issue 6: two node processes over vcan (docs/two-node.md) ---------------------------------
+# vsv-sil, vsv-ctrl-node and vsv-plant-node run in the guest (under VSV_SANITIZE built without
+# ASan: see hil/nodes/CMakeLists.txt).
+if(TARGET vsv-ctrl-node AND TARGET vsv-plant-node)
+  add_test(NAME vcan.two_node_lockstep
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_node_lockstep_test.sh
+              ${VSV_RUN_IN_UML} $<TARGET_FILE:vsv-sil> ${CMAKE_CURRENT_BINARY_DIR}/two_node_lockstep
+              ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
+              ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
+  set_tests_properties(vcan.two_node_lockstep PROPERTIES LABELS vcan TIMEOUT 150)
+endif()

@@ -33,6 +33,7 @@ const char* to_string(Verdict v) {
     case Verdict::controller_fault: return "controller_fault";
     case Verdict::lockstep_error: return "lockstep_error";
     case Verdict::config_error: return "config_error";
+    case Verdict::interrupted: return "interrupted";
   }
   return "?";
 }
@@ -352,7 +353,10 @@ RunResult run_sil(const RunSpec& spec) {
     row.y_meas_m = a.y_meas_m;
 
     // Verdicts of this tick (the row is written either way: it is finite).
-    if (!a.ok) {
+    if (a.interrupted) {
+      res.verdict = Verdict::interrupted;
+      res.reason = a.error;
+    } else if (!a.ok) {
       res.verdict = Verdict::lockstep_error;
       res.reason = "tick " + std::to_string(k) + ": " + a.error;
     } else if (!a.fault.empty()) {
@@ -419,6 +423,7 @@ std::unique_ptr<ControllerLink> make_link(const RunSpec& spec, const RunContext&
       spec.controller, spec.tick_us, spec.plant, spec.controller_params, ctx.params_dir, sets.plant,
       controller_overrides);
   if (spec.path == LinkPath::direct) return make_direct_link(cfg);
+  if (!spec.bus.interface.empty()) return make_bus_link(spec, ctx);
   return make_frames_link(cfg, ctx);
 }
 

@@ -11,4 +11,9 @@ namespace vsv::sil {
 /// an input error occurred); 3 I/O or internal error.
 int sil_main(int argc, char** argv, std::ostream& out, std::ostream& err);
 
+/// vsv-plant-node: the plant, its sensor interface and the FADEC on a SocketCAN bus (the options
+/// of `vsv-sil run`, --bus required). Same exit codes; a run stopped by SIGINT/SIGTERM exits 0
+/// with verdict "interrupted" in metrics.json and every output flushed.
+int plant_node_main(int argc, char** argv, std::ostream& out, std::ostream& err);
+
 }  // namespace vsv::sil

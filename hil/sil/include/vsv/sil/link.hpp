@@ -34,6 +34,7 @@ struct TickAnswer {
   bool ok = true;              ///< false: lockstep broken (missing / bad frame); see error
   std::string error;
   std::string fault;           ///< non-empty: the controller node failed safe (the cause)
+  bool interrupted = false;    ///< bus path: SIGINT/SIGTERM ended the run (ok is false too)
 };
 
 class ControllerLink {

@@ -31,6 +31,7 @@ enum class Verdict {
   lockstep_error,    ///< a frame of the tick was missing or failed its E2E check
   config_error,      ///< compare only: the run could not start (e.g. the controller config is
                      ///< invalid at this tick); `run` reports this as an input error instead
+  interrupted,       ///< bus runs only: SIGINT/SIGTERM stopped the run (outputs complete)
 };
 const char* to_string(Verdict v);
 const char* to_string(LinkPath p);
@@ -41,6 +42,22 @@ struct SilSettings {
   double demand_step_t_s = 0.1;    ///< time of the step
   double error_bound_m = 0.025;    ///< |y - yd| beyond this => verdict diverged
   double duration_s = 2.0;         ///< default run length (--duration overrides)
+};
+
+/// Two-process run over SocketCAN (issue 6, docs/two-node.md): this process is the plant node
+/// (plant + sensor interface + FADEC); the controller node is another process on `interface`.
+/// interface empty (the default): the in-process run, unchanged.
+struct BusSpec {
+  std::string interface;                  ///< "vcan0", "can0"; empty: in-process
+  bool realtime = false;                  ///< false: lockstep (time from the frames)
+  bool fadec = true;                      ///< false: no FADEC in this process (external demands)
+  std::uint32_t bitrate_bps = 1000000;    ///< nominal bit rate for the bus-load figures
+  double load_limit = 0.8;                ///< warn above this fraction of the bit rate
+  std::int64_t cmd_timeout_ms = 10000;    ///< lockstep: wait for a tick's command, then stop
+  std::uint32_t drive_hold_ticks = 5;     ///< realtime: drive holds the last command that long
+  std::uint32_t sensor_timeout_ticks = 5; ///< node N (the shadow node's copy of the config)
+  std::int64_t fadec_timeout_ticks = -1;  ///< node M; -1: 5 FADEC periods (as in-process)
+  std::int64_t phase_us = 0;              ///< realtime: deadline offset on CLOCK_MONOTONIC
 };
 
 struct RunSpec {
@@ -58,6 +75,7 @@ struct RunSpec {
   std::string demand;
   LinkPath path = LinkPath::frames;
   std::string out_dir;                ///< trace.csv, metrics.json, bus.log go here; empty: none
+  BusSpec bus;                        ///< set interface: the plant node of a two-process run
 };
 
 struct RunResult {

@@ -1,0 +1,16 @@
+// The controller node's configuration of a run, shared by the in-process-equivalent shadow of
+// the plant node (link_bus.cpp) and vsv-ctrl-node, so that both build exactly the node the
+// in-process frames path builds: the controller from hil/config (params/controller/<set> + the
+// plant file + controller./plant. --set overrides), the node defaults, and a FADEC watchdog of
+// 5 FADEC periods (50 ticks at 1 ms), unless spec.bus overrides N or M.
+#pragma once
+
+#include "vsv/sil/run.hpp"
+#include "vsv/vsv_node.h"
+
+namespace vsv::sil {
+
+/// Throws SilError naming the flag / key / field (validated with vsv_node_init).
+vsv_node_config_t build_node_config(const RunSpec& spec);
+
+}  // namespace vsv::sil
