@@ -17,7 +17,7 @@ VSV_CODEC_STATIC_ASSERT(fast_cmd_len, VSV_DBC_CTRL_VSV_CMD_LENGTH == VSV_CODEC_D
 VSV_CODEC_STATIC_ASSERT(fast_sensor_count, VSV_CODEC_SENSOR_COUNT == 3);
 
 typedef struct {
-  uint16_t data_id;
+  uint8_t crc_seed;  /* CRC state after the data ID (VSV_CODEC_CRC_SEED_*) */
   uint8_t is_signed; /* value: 24-bit two's complement (1) or unsigned (0) */
   int32_t raw_min;
   int32_t raw_max;
@@ -25,19 +25,18 @@ typedef struct {
 } sensor_layout_t;
 
 static const sensor_layout_t k_sensor[VSV_CODEC_SENSOR_COUNT] = {
-    {VSV_CODEC_DATA_ID(VSV_CODEC_ID_POS), 0u, 0, VSV_CODEC_POS_RAW_MAX, VSV_CODEC_POS_PER_M},
-    {VSV_CODEC_DATA_ID(VSV_CODEC_ID_FORCE), 1u, -VSV_CODEC_FORCE_RAW_MAX, VSV_CODEC_FORCE_RAW_MAX,
+    {VSV_CODEC_CRC_SEED_POS, 0u, 0, VSV_CODEC_POS_RAW_MAX, VSV_CODEC_POS_PER_M},
+    {VSV_CODEC_CRC_SEED_FORCE, 1u, -VSV_CODEC_FORCE_RAW_MAX, VSV_CODEC_FORCE_RAW_MAX,
      VSV_CODEC_FORCE_PER_N},
-    {VSV_CODEC_DATA_ID(VSV_CODEC_ID_SPEED), 1u, -VSV_CODEC_SPEED_RAW_MAX, VSV_CODEC_SPEED_RAW_MAX,
+    {VSV_CODEC_CRC_SEED_SPEED, 1u, -VSV_CODEC_SPEED_RAW_MAX, VSV_CODEC_SPEED_RAW_MAX,
      VSV_CODEC_SPEED_PER_RAD_S},
 };
 
-/* CRC-8 J1850 over the data ID (low, high byte) and data[1..7] (frame CRC, dlc 8), unrolled. */
-static uint8_t crc8_frame8(uint16_t data_id, const uint8_t *d) {
+/* Frame CRC (dlc 8): CRC-8 J1850 over the data ID (low, high byte) and data[1..7], unrolled,
+ * from the state after the data ID (seed, a per-frame constant). */
+static uint8_t crc8_frame8(uint8_t seed, const uint8_t *d) {
   const uint8_t *t = vsv_e2e_crc8_table;
-  uint8_t c = (uint8_t)VSV_E2E_CRC8_START;
-  c = t[(uint8_t)(c ^ (uint8_t)(data_id & 0xFFu))];
-  c = t[(uint8_t)(c ^ (uint8_t)(data_id >> 8))];
+  uint8_t c = seed;
   c = t[(uint8_t)(c ^ d[1])];
   c = t[(uint8_t)(c ^ d[2])];
   c = t[(uint8_t)(c ^ d[3])];
@@ -75,7 +74,7 @@ int32_t vsv_codec_rx_sensor(uint32_t sensor, uint8_t max_delta_counter, vsv_e2e_
     *e2e_status = (int32_t)VSV_E2E_WRONG_LENGTH;
     return VSV_E_FRAME;
   }
-  if (d[VSV_E2E_CRC_BYTE] != crc8_frame8(l->data_id, d)) {
+  if (d[VSV_E2E_CRC_BYTE] != crc8_frame8(l->crc_seed, d)) {
     *e2e_status = (int32_t)VSV_E2E_WRONG_CRC;
     return VSV_E_FRAME;
   }
@@ -148,7 +147,7 @@ int32_t vsv_codec_encode_cmd_fast(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
   d[5] = (uint8_t)((v >> 8) & 0xFFu);
   d[6] = (uint8_t)((v >> 16) & 0xFFu);
   d[7] = 0u;
-  d[VSV_E2E_CRC_BYTE] = crc8_frame8(VSV_CODEC_DATA_ID(VSV_CODEC_ID_CMD), d);
+  d[VSV_E2E_CRC_BYTE] = crc8_frame8((uint8_t)VSV_CODEC_CRC_SEED_CMD, d);
   tx->counter = (uint8_t)((tx->counter + 1u) & VSV_E2E_COUNTER_MASK);
   return (sat != 0u) ? VSV_CODEC_E_SATURATED : VSV_OK;
 }

@@ -73,6 +73,14 @@ static inline float vsv_codec_from_raw(int32_t raw, float per_unit) {
 
 #define VSV_CODEC_IS_NAN(x) ((x) != (x))
 
+/* CRC-8 J1850 state after the data ID's two bytes (low, high) from the start value 0xFF: the
+ * fast path (vsv_codec_fast.c) starts each frame's CRC there. Checked against the table by
+ * tests/codec (CodecFastPath.CrcSeedsAreTheDataIdPrefix). */
+#define VSV_CODEC_CRC_SEED_CMD 0x4Fu
+#define VSV_CODEC_CRC_SEED_POS 0x03u
+#define VSV_CODEC_CRC_SEED_FORCE 0xD7u
+#define VSV_CODEC_CRC_SEED_SPEED 0x9Bu
+
 /* Frame header check shared by the decoders. */
 static inline int32_t vsv_codec_check_frame(const vsv_can_frame_t *frame, uint16_t id) {
   if (frame->id != id) {

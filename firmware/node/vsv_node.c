@@ -17,6 +17,11 @@ typedef char vsv_node_assert_sensor_idx[((int)VSV_NODE_SENSOR_POS == (int)VSV_CO
                                          (int)VSV_NODE_SENSOR_SPEED == (int)VSV_CODEC_SENSOR_SPEED &&
                                          (int)VSV_NODE_SENSOR_COUNT == (int)VSV_CODEC_SENSOR_COUNT)
                                             ? 1 : -1];
+typedef char vsv_node_assert_sensor_ids[(VSV_CODEC_ID_FORCE == VSV_CODEC_ID_POS + 1u &&
+                                         VSV_CODEC_ID_SPEED == VSV_CODEC_ID_POS + 2u &&
+                                         (VSV_CODEC_ID_DMD < VSV_CODEC_ID_POS ||
+                                          VSV_CODEC_ID_DMD > VSV_CODEC_ID_SPEED))
+                                            ? 1 : -1];
 
 static uint16_t u16_sat_inc(uint16_t v) { return (v < 0xFFFFu) ? (uint16_t)(v + 1u) : v; }
 static uint32_t u32_sat_inc(uint32_t v) { return (v < 0xFFFFFFFFu) ? (v + 1u) : v; }
@@ -162,28 +167,23 @@ static int32_t on_dmd(vsv_node_state_t *st, const vsv_can_frame_t *frame) {
 int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                           const vsv_can_frame_t *frame) {
   int32_t rc;
+  uint32_t idx;
   if (cfg == NULL || st == NULL || frame == NULL) {
     return VSV_E_NULL;
   }
   if (st->magic != VSV_NODE_MAGIC) {
     return VSV_E_STATE;
   }
-  switch (frame->id) {
-    case VSV_CODEC_ID_POS:
-      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_POS, frame);
-      break;
-    case VSV_CODEC_ID_FORCE:
-      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_FORCE, frame);
-      break;
-    case VSV_CODEC_ID_SPEED:
-      rc = on_sensor(st, (uint32_t)VSV_NODE_SENSOR_SPEED, frame);
-      break;
-    case VSV_CODEC_ID_DMD:
-      rc = on_dmd(st, frame);
-      break;
-    default:
-      st->last_rx_result = VSV_NODE_IGNORED;
-      return VSV_NODE_IGNORED;
+  /* EHA_POS, EHA_FORCE, EHA_SPEED have consecutive ids (asserted above): one subtraction
+   * gives the sensor index. */
+  idx = (uint32_t)frame->id - (uint32_t)VSV_CODEC_ID_POS;
+  if (idx < (uint32_t)VSV_NODE_SENSOR_COUNT) {
+    rc = on_sensor(st, idx, frame);
+  } else if (frame->id == VSV_CODEC_ID_DMD) {
+    rc = on_dmd(st, frame);
+  } else {
+    st->last_rx_result = VSV_NODE_IGNORED;
+    return VSV_NODE_IGNORED;
   }
   if (rc == VSV_OK) {
     st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
@@ -196,13 +196,12 @@ int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
 
 /* 1 and the measurements when the three sensors hold a complete, valid, newer set. */
 int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick) {
-  const vsv_node_sample_t *s = st->sample;
-  uint16_t t = s[0].tick;
-  uint32_t i;
-  for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
-    if (s[i].fresh == 0u || s[i].fault != 0u || s[i].tick != t) {
-      return 0;
-    }
+  vsv_node_sample_t *s = st->sample;
+  const uint16_t t = s[0].tick;
+  /* The three samples, unrolled (VSV_NODE_SENSOR_COUNT == 3 is asserted above). */
+  if (s[0].fresh == 0u || s[0].fault != 0u || s[1].fresh == 0u || s[1].fault != 0u ||
+      s[1].tick != t || s[2].fresh == 0u || s[2].fault != 0u || s[2].tick != t) {
+    return 0;
   }
   if (st->has_last_set != 0u) {
     uint16_t age = (uint16_t)(t - st->last_set_tick);
@@ -210,9 +209,9 @@ int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick
       return 0; /* stale: not newer than the last consumed set */
     }
   }
-  for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
-    st->sample[i].fresh = 0u;
-  }
+  s[0].fresh = 0u;
+  s[1].fresh = 0u;
+  s[2].fresh = 0u;
   st->last_set_tick = t;
   st->has_last_set = 1u;
   meas->y_m = s[VSV_NODE_SENSOR_POS].value;

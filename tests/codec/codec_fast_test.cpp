@@ -14,6 +14,7 @@
 #include "vsv/vsv_codec.h"
 #include "vsv/vsv_e2e.h"
 #include "vsv_codec_internal.h"
+#include "vsv_e2e_internal.h"
 
 namespace {
 
@@ -221,4 +222,20 @@ TEST(CodecFastPath, CmdEncodeEqualsGenericAtEverySignalLimit) {
   EXPECT_EQ(vsv_codec_encode_cmd_fast(nullptr, &tx, &f), VSV_E_NULL);
   EXPECT_EQ(vsv_codec_encode_cmd_fast(&in, nullptr, &f), VSV_E_NULL);
   EXPECT_EQ(vsv_codec_encode_cmd_fast(&in, &tx, nullptr), VSV_E_NULL);
+}
+
+TEST(CodecFastPath, CrcSeedsAreTheDataIdPrefix) {
+  const struct {
+    uint16_t id;
+    unsigned seed;
+  } k[] = {{VSV_CODEC_ID_CMD, VSV_CODEC_CRC_SEED_CMD}, {VSV_CODEC_ID_POS, VSV_CODEC_CRC_SEED_POS},
+           {VSV_CODEC_ID_FORCE, VSV_CODEC_CRC_SEED_FORCE},
+           {VSV_CODEC_ID_SPEED, VSV_CODEC_CRC_SEED_SPEED}};
+  for (const auto &e : k) {
+    const uint16_t did = VSV_CODEC_DATA_ID(e.id);
+    uint8_t c = VSV_E2E_CRC8_START;
+    c = vsv_e2e_crc8_table[uint8_t(c ^ (did & 0xFFu))];
+    c = vsv_e2e_crc8_table[uint8_t(c ^ (did >> 8))];
+    EXPECT_EQ(unsigned(c), e.seed) << "id 0x" << std::hex << e.id;
+  }
 }
