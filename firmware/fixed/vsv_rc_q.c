@@ -2,6 +2,7 @@
 #include "vsv/vsv_rc_q.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "vsv/vsv_q_scaling.h"
 #include "vsv/vsv_rc.h" /* config field numbers only */
@@ -58,16 +59,21 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (!gain_pos(cfg->g_t_u2d) || !gain_pos(cfg->g_half_t_u1d)) return CFG_ERR(VSV_RC_F_TICK);
   if (!gain_pos(cfg->g_twl)) return CFG_ERR(VSV_RC_F_WL);
   {
-    const vsv_q_gain_t all[] = {
-        cfg->g_inv_mg, cfg->g_r, cfg->g_load_k, cfg->g_bpc_v, cfg->g_am_u, cfg->g_am_w,
-        cfg->g_am_x2, cfg->g_m_acc, cfg->g_s1_ey, cfg->g_s1_ev, cfg->g_rho1_s, cfg->g_fb_ey,
-        cfg->g_fb_ev, cfg->g_jerk, cfg->g_bpc_acc, cfg->g_k_v, cfg->g_ad_ev, cfg->g_ad_edd,
-        cfg->g_sl_ev, cfg->g_sl_edd, cfg->g_half_t_u1d, cfg->g_s2_z2, cfg->g_rho2_s,
-        cfg->g_u22_z2, cfg->g_uk_w, cfg->g_uk_u2d, cfg->g_uk_x2, cfg->g_uk_z3, cfg->g_rho3_u,
-        cfg->g_t3_z3, cfg->g_b3_du, cfg->g_t_u2d, cfg->g_twl};
+    /* every gain is a 16-bit fast-path gain: a table of offsets (small code), not a copy */
+#define OFF(f) (uint16_t)offsetof(vsv_rc_q_config_t, f)
+    static const uint16_t k_gains[] = {
+        OFF(g_inv_mg), OFF(g_r), OFF(g_load_k), OFF(g_bpc_v), OFF(g_am_u), OFF(g_am_w),
+        OFF(g_am_x2), OFF(g_m_acc), OFF(g_s1_ey), OFF(g_s1_ev), OFF(g_rho1_s), OFF(g_fb_ey),
+        OFF(g_fb_ev), OFF(g_jerk), OFF(g_bpc_acc), OFF(g_k_v), OFF(g_ad_ev), OFF(g_ad_edd),
+        OFF(g_sl_ev), OFF(g_sl_edd), OFF(g_half_t_u1d), OFF(g_s2_z2), OFF(g_rho2_s),
+        OFF(g_u22_z2), OFF(g_uk_w), OFF(g_uk_u2d), OFF(g_uk_x2), OFF(g_uk_z3), OFF(g_rho3_u),
+        OFF(g_t3_z3), OFF(g_b3_du), OFF(g_t_u2d), OFF(g_twl)};
+#undef OFF
     uint32_t i;
-    for (i = 0u; i < (uint32_t)(sizeof all / sizeof all[0]); i++) {
-      if (!fast_ok(all[i])) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
+    for (i = 0u; i < (uint32_t)(sizeof k_gains / sizeof k_gains[0]); i++) {
+      vsv_q_gain_t g;
+      memcpy(&g, (const unsigned char *)cfg + k_gains[i], sizeof g);
+      if (!fast_ok(g)) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
     }
   }
   st->u2 = 0;

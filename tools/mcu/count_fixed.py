@@ -9,7 +9,11 @@ Loads vsv_bench_q_<part>.elf (firmware/port/stm32f4/g0b1/vsv_fixed.cmake), repla
   controller step = vsv_controller_q_step (checks, estimator, reference, law, clip);
   law only        = vsv_rc_q_step / vsv_smc_q_step / vsv_hti_q_step: the budget of issue 4
                     (RC <= 1,000 instructions per tick on M0+) is printed for both;
-  reference, estimator = vsv_ref_q_step, vsv_vel_est_q_step inside the controller step.
+  reference, estimator = vsv_ref_q_step, vsv_vel_est_q_step inside the controller step;
+  node tick       = (RC, when the build has vsv_bench_nq_<part>.elf) vsv_node_on_frame x n +
+                    vsv_node_tick of the node logic on the fixed-point adapter
+                    (g0b1/vsv_controller_on_q.c): decode/E2E of the sensor frames (float codec,
+                    soft float), binary32 -> Q, the fixed controller, Q -> float, encode.
 Tick 0 (the first step after init) is included; set_demand ticks are outside the counted
 function (the bench calls set_demand before the step). --profile LAW: exclusive attribution
 per function inside vsv_controller_q_step (median per tick). A benchmark: prints, never fails
@@ -23,7 +27,7 @@ from pathlib import Path
 import numpy as np
 from unicorn import UC_HOOK_CODE
 
-from bench_runner import Q_LAW_FUNCS, Q_LAWS, load_build_q, run_law_q
+from bench_runner import Q_LAW_FUNCS, Q_LAWS, load_build_q, run_law_q, run_node
 from emu import McuEmulator
 
 Q_TARGETS = {"rc": 1000}
@@ -99,6 +103,14 @@ def main_fixed(a, inp) -> int:
                              ("  reference", "vsv_ref_q_step"), ("  estimator", "vsv_vel_est_q_step")):
                 results.append({"core": info["core"], "what": what, "law": law, "function": fn,
                                 "stats": _stats(c[fn]), "fixed": True})
+        if info.get("bench_nq_elf") and "rc" in laws:
+            # the node image's path: node logic + float-API adapter (vsv_controller_on_q.c)
+            emu = McuEmulator(info["bench_nq_elf"], info["core"])
+            _, c = run_node(emu, "rc", inp)
+            results.append({"core": info["core"], "what": "node tick", "law": "rc",
+                            "function": "on_frame+tick (nq)", "stats": _stats(c["node_tick"][1:] or c["node_tick"]),
+                            "activation_tick": c["node_tick"][0], "measured_stack_bytes": max(c["stack_bytes"]),
+                            "fixed": True})
     print(f"inputs: {inp.source}, {len(inp)} ticks; fixed-point controller (vsv_law_q), "
           f"bench image vsv_bench_q_<part>.elf")
     hdr = f"{'core':<15}{'what':<17}{'law':<6}{'function':<24}{'min':>7}{'median':>8}{'max':>7}  target"
@@ -108,7 +120,11 @@ def main_fixed(a, inp) -> int:
         t = Q_TARGETS.get(r["law"]) if r["what"] in ("controller step", "law only") else None
         tgt = f"<= {t}: {'met' if r['stats'][2] <= t else 'NOT met'} (max)" if t else ""
         mn, md, mx = r["stats"]
-        print(f"{r['core']:<15}{r['what']:<17}{r['law']:<6}{r['function']:<24}{mn:>7}{md:>8}{mx:>7}  {tgt}")
+        extra = ""
+        if r["what"] == "node tick":
+            extra = (f"[vsv_bench_nq: node logic + g0b1/vsv_controller_on_q.c; tick 0 (activation): "
+                     f"{r['activation_tick']}; measured stack of vsv_bench_node_run: {r['measured_stack_bytes']} B]")
+        print(f"{r['core']:<15}{r['what']:<17}{r['law']:<6}{r['function']:<24}{mn:>7}{md:>8}{mx:>7}  {tgt}{extra}")
     if a.profile:
         if a.profile not in Q_LAWS:
             raise ValueError(f"--profile {a.profile}: no fixed-point twin")

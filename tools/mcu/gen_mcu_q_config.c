@@ -22,6 +22,7 @@
 
 #include "vsv/vsv_controller_q.h"
 #include "vsv/vsv_q_convert.h"
+#include "vsv_cfg_crc.h"
 #include "vsv_mcu_config.h"
 #ifdef VSV_MCU_Q_CONFIG_CHECK
 #include "vsv_mcu_q_config.h"
@@ -182,6 +183,13 @@ static const struct {
   const char *name;
 } k_laws[] = {{VSV_LAW_RC, "RC"}, {VSV_LAW_SMC, "SMC"}, {VSV_LAW_HTI, "HTI"}};
 
+static uint32_t float_crc(uint32_t law) {
+  static const vsv_controller_config_t base = VSV_MCU_CTRL_CONFIG_INIT(VSV_LAW_RC);
+  vsv_controller_config_t f = base;
+  f.law = (vsv_law_kind_t)law;
+  return vsv_cfg_crc32(&f, sizeof f);
+}
+
 static int convert(uint32_t law, vsv_controller_q_config_t *q) {
   static const vsv_controller_config_t base = VSV_MCU_CTRL_CONFIG_INIT(VSV_LAW_RC);
   vsv_controller_config_t f = base;
@@ -214,6 +222,9 @@ static int generate(const char *out_path) {
       fclose(o);
       return 2;
     }
+    fprintf(o, "/* CRC-32 of the float config (law %s) the table was converted from */\n"
+               "#define VSV_MCU_Q_GEN_%s_FLOAT_CRC32 0x%08" PRIX32 "u\n",
+            k_laws[i].name, k_laws[i].name, float_crc(k_laws[i].law));
     fprintf(o, "#define VSV_MCU_Q_GEN_%s \\\n", k_laws[i].name);
     put_config(o, &q);
     fputs("\n", o);

@@ -103,11 +103,22 @@ def main(argv=None) -> int:
     ap.add_argument("--fixed", action="store_true",
                     help="the fixed-point controller (vsv_law_q): vsv_bench_q_<part>.elf vs the host "
                          "vsv_bench_q_host; laws rc,smc,hti, law path")
+    ap.add_argument("--fixed-node", action="store_true",
+                    help="the float bench (law + node paths) on the fixed-point adapter of the M0+ "
+                         "node image: vsv_bench_nq_<part>.elf vs the host vsv_bench_nq_host; law rc")
     a = ap.parse_args(argv)
     if a.fixed:
         return main_fixed(a)
     try:
         info = load_build(a.build_dir)
+        if a.fixed_node:
+            qi = load_build_q(a.build_dir)
+            if not qi.get("bench_nq_elf"):
+                raise BuildError(f"{a.build_dir}: no vsv_bench_nq image (vsv_node missing from the build)")
+            info["bench_elf"] = qi["bench_nq_elf"]
+            info["app"] = "node on vsv_law_q (g0b1/vsv_controller_on_q.c)"
+            if a.laws == "rc,rc-literal,smc,hti":
+                a.laws = "rc"
         if not info["bench_elf"]:
             raise BuildError(f"{a.build_dir}: no bench image (vsv_law missing from the build)")
         if not Path(a.host).is_file():

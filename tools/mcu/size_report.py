@@ -136,6 +136,7 @@ def disassemble(elf: str, funcs: set[str]):
     calls: dict[str, set[str]] = {}
     indirect: dict[str, list[str]] = {}
     frame: dict[str, int] = {}
+    popped: dict[str, set[str]] = {}
     cur = None
     for line in out.splitlines():
         m = _FUNC_RE.match(line)
@@ -151,6 +152,10 @@ def disassemble(elf: str, funcs: set[str]):
             continue
         mnem, ops = m.group(2), m.group(3)
         base = mnem.split(".")[0]
+        if base == "pop":
+            # Armv6-M epilogue when the frame needs an sp adjustment after the pop:
+            # "pop {rX}; add sp, #n; bx rX" returns through the popped LR value (rX)
+            popped[cur] = set(re.findall(r"r\d+", ops))
         if base in ("push", "vpush") or (base == "stmdb" and ops.startswith("sp!")):
             frame[cur] += _reglist_bytes(ops)
         elif base in ("sub", "subw") and ops.startswith("sp,"):
@@ -165,7 +170,7 @@ def disassemble(elf: str, funcs: set[str]):
                     calls[cur].add(target)
             elif base in ("blx",) or (base.startswith("b") and ops.startswith("r")):
                 indirect.setdefault(cur, []).append(f"{mnem} {ops}")
-        elif base == "bx" and ops.strip() != "lr":
+        elif base == "bx" and ops.strip() != "lr" and ops.strip() not in popped.get(cur, set()):
             indirect.setdefault(cur, []).append(f"{mnem} {ops}")
     return calls, indirect, frame
 
@@ -274,6 +279,31 @@ def frames_table(g_paths: dict) -> str:
     return " -> ".join(g_paths)
 
 
+def fixed_images(bd: str, info: dict, enforce: bool) -> list[dict]:
+    """The fixed-point images of an M0+ build (vsv_mcu_build_q.json, g0b1/vsv_fixed.cmake): the
+    node image on the fixed law (vsv_fw_q_<part>.elf, budgeted; enforced only with --check-fixed
+    while it is over budget) and the benches (reference only)."""
+    p = Path(bd) / "vsv_mcu_build_q.json"
+    if not p.is_file():
+        return []
+    q = json.loads(p.read_text())
+    rows = []
+    for key in ("fw_q_elf", "bench_nq_elf", "bench_q_elf"):
+        elf = q.get(key) or ""
+        if not elf:
+            continue
+        if not Path(elf).is_file():
+            raise BuildError(f"{elf} not found: build the preset")
+        r = report_image(elf, Path(bd), info["core"])
+        r["app"] = info["app"] if key != "bench_q_elf" else "law"
+        r["law_kind"] = "fixed"
+        r["budgeted"] = key == "fw_q_elf"
+        r["enforced"] = r["budgeted"] and enforce
+        r["enforcement_pending"] = r["budgeted"] and not enforce
+        rows.append(r)
+    return rows
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("build_dirs", nargs="+", help="cross build directories (build/cortex-m4f ...)")
@@ -281,6 +311,9 @@ def main(argv=None) -> int:
     ap.add_argument("--flash-budget", type=int, default=16 * 1024)
     ap.add_argument("--ram-budget", type=int, default=1024)
     ap.add_argument("--json", help="write the figures as JSON")
+    ap.add_argument("--check-fixed", action="store_true",
+                    help="also enforce the budgets for the M0+ node image on the fixed law "
+                         "(vsv_fw_q_<part>.elf; reported, not enforced, without this flag)")
     a = ap.parse_args(argv)
     rows, failed = [], []
     try:
@@ -294,6 +327,7 @@ def main(argv=None) -> int:
                 r["budgeted"] = elf == info["fw_elf"]
                 r["enforced"] = r["budgeted"] and r["law_kind"] == intended
                 rows.append(r)
+            rows += fixed_images(bd, info, a.check_fixed)
     except (BuildError, ElfError, ReportError, subprocess.CalledProcessError) as e:
         print(f"size_report: error: {e}", file=sys.stderr)
         return 2
@@ -313,6 +347,8 @@ def main(argv=None) -> int:
             verdict = "OK" if not over else "FAIL: " + "; ".join(over)
             if not r["enforced"] and over:
                 verdict = f"over ({'; '.join(over)}), not enforced: {r['law_kind']} law on {r['core']}"
+                if r.get("enforcement_pending"):
+                    verdict = f"over ({'; '.join(over)}), not enforced yet (--check-fixed enforces it)"
             if over and (r["enforced"] or r["problems"]):
                 failed.append(r["image"])
         print(f"{r['image']:<22}{r['core']:<15}{r['law_kind']:<7}{r['app']:<9}{r['flash_bytes']:>9}{r['data_bytes']:>8}"

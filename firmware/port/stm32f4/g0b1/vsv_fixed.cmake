@@ -1,6 +1,10 @@
 # Fixed-point (vsv_law_q) images of the STM32G0B1 (Cortex-M0+), included by
 # firmware/port/stm32f4/CMakeLists.txt when part = g0b1 (issue 4: the M0+ runs the fixed law).
 #
+#   vsv_fw_q_g0b1.elf      the NODE image on the fixed law (node logic + g0b1/vsv_controller_on_q.c
+#                          + vsv_law_q): budgets enforced by tools/mcu/size_report.py
+#   vsv_bench_nq_g0b1.elf  bench/vsv_bench.c (law + node paths) on the same adapter: node-level
+#                          replay and node-tick count of the fixed image (RC, the image's law)
 #   vsv_bench_q_g0b1.elf   the fixed controller (vsv_law_q) + bench entry points
 #                          (bench/vsv_bench_q.h), no float law, no float code: read by
 #                          tools/mcu/{replay_check,count_instructions}.py --fixed
@@ -19,6 +23,29 @@ vsv_mcu_image(vsv_bench_q_${part}
     KEEP vsv_bench_q_law_init vsv_bench_q_law_step)
 target_include_directories(vsv_bench_q_${part} PRIVATE bench g0b1)
 
+# The node image on the fixed law: the unchanged node logic (firmware/node) + the float-API
+# adapter g0b1/vsv_controller_on_q.c over vsv_law_q (no firmware/law code is linked: the
+# adapter defines every controller symbol the node uses).
+set(fw_q_elf "")
+set(bench_nq_elf "")
+if(TARGET vsv_node)
+  vsv_mcu_image(vsv_fw_q_${part}
+      SOURCES common/vsv_main.c common/vsv_app_node.c g0b1/vsv_controller_on_q.c
+      LIBS vsv_node vsv_law_q)
+  target_include_directories(vsv_fw_q_${part} PRIVATE g0b1)
+  set(fw_q_elf "${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_q_${part}.elf")
+  # The float bench's sources (bench/vsv_bench.c: law and node paths through the float API)
+  # on the same adapter: node-level "SIL = MCU" and the whole node tick of the fixed image.
+  vsv_mcu_image(vsv_bench_nq_${part}
+      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c g0b1/vsv_controller_on_q.c
+      LIBS vsv_node vsv_law_q
+      KEEP vsv_bench_law_init vsv_bench_law_step vsv_bench_node_init vsv_bench_node_prepare
+           vsv_bench_node_run)
+  target_include_directories(vsv_bench_nq_${part} PRIVATE bench g0b1)
+  set(bench_nq_elf "${CMAKE_CURRENT_BINARY_DIR}/vsv_bench_nq_${part}.elf")
+endif()
+
 file(WRITE ${CMAKE_BINARY_DIR}/vsv_mcu_build_q.json
-"{\"core\": \"${VSV_MCU_CORE}\", \"part\": \"${part}\", \"law_kind\": \"fixed\",
+"{\"core\": \"${VSV_MCU_CORE}\", \"part\": \"${part}\", \"law_kind\": \"fixed\", \"app\": \"${VSV_MCU_APP}\",
+ \"fw_q_elf\": \"${fw_q_elf}\", \"bench_nq_elf\": \"${bench_nq_elf}\",
  \"bench_q_elf\": \"${CMAKE_CURRENT_BINARY_DIR}/vsv_bench_q_${part}.elf\"}\n")

@@ -33,4 +33,15 @@ static inline const vsv_controller_q_config_t *vsv_mcu_q_config(uint32_t law) {
   }
 }
 
+/** CRC-32 (vsv_cfg_crc.h) of the float config the table of `law` was converted from; 0 for a
+ *  law without a table. */
+static inline uint32_t vsv_mcu_q_config_float_crc(uint32_t law) {
+  switch (law) {
+    case (uint32_t)VSV_LAW_RC: return VSV_MCU_Q_GEN_RC_FLOAT_CRC32;
+    case (uint32_t)VSV_LAW_SMC: return VSV_MCU_Q_GEN_SMC_FLOAT_CRC32;
+    case (uint32_t)VSV_LAW_HTI: return VSV_MCU_Q_GEN_HTI_FLOAT_CRC32;
+    default: return 0u;
+  }
+}
+
 #endif /* VSV_MCU_Q_CONFIG_H */

@@ -6,6 +6,8 @@
 #ifndef VSV_MCU_Q_CONFIG_GEN_H
 #define VSV_MCU_Q_CONFIG_GEN_H
 
+/* CRC-32 of the float config (law RC) the table was converted from */
+#define VSV_MCU_Q_GEN_RC_FLOAT_CRC32 0x71DC4ECFu
 #define VSV_MCU_Q_GEN_RC \
   { \
     .law = 0u, \
@@ -94,6 +96,8 @@
     } \
   }
 
+/* CRC-32 of the float config (law SMC) the table was converted from */
+#define VSV_MCU_Q_GEN_SMC_FLOAT_CRC32 0xAB5DA645u
 #define VSV_MCU_Q_GEN_SMC \
   { \
     .law = 2u, \
@@ -182,6 +186,8 @@
     } \
   }
 
+/* CRC-32 of the float config (law HTI) the table was converted from */
+#define VSV_MCU_Q_GEN_HTI_FLOAT_CRC32 0xC61D5200u
 #define VSV_MCU_Q_GEN_HTI \
   { \
     .law = 3u, \
