@@ -70,5 +70,10 @@ if(TARGET vsv-ctrl-node AND TARGET vsv-plant-node)
               ${VSV_RUN_IN_UML} $<TARGET_FILE:vsv-sil> ${CMAKE_CURRENT_BINARY_DIR}/two_node_lockstep
               ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
               ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
-  set_tests_properties(vcan.two_node_lockstep PROPERTIES LABELS vcan TIMEOUT 150)
+  add_test(NAME vcan.two_node_faults
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_node_faults_test.sh
+              ${VSV_RUN_IN_UML} $<TARGET_FILE_DIR:vsv-sil> ${CMAKE_CURRENT_BINARY_DIR}/two_node_faults
+              ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
+              ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
+  set_tests_properties(vcan.two_node_lockstep vcan.two_node_faults PROPERTIES LABELS vcan TIMEOUT 150)
 endif()

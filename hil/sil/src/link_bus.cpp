@@ -183,7 +183,10 @@ class BusLink final : public ControllerLink {
   std::uint64_t frames_logged() const override { return logger_ ? logger_->frames_logged() : 0; }
 
   void finish() override {
-    drain_monitor(stop_requested() ? 0 : 100000);  // the last tick's VSV_STATUS may still come
+    // Lockstep: the last tick's VSV_STATUS may still be on its way (the controller answers
+    // nothing else, so the bus goes quiet). Realtime: the controller keeps sending; take what
+    // is queued.
+    drain_monitor(stop_requested() || bs_.realtime ? 0 : 100000);
     if (logger_ && !logger_->close()) throw std::runtime_error("bus.log: " + logger_->error());
     print_report();
   }
@@ -363,6 +366,7 @@ class BusLink final : public ControllerLink {
     const std::uint16_t tick = static_cast<std::uint16_t>(k & 0xFFFFu);
     bool got_current = false;
     bool got_any = false;
+    can_frame current_raw{};
     while (!got_current) {
       const std::int64_t left_us = (next_deadline_ns_ - now_ns()) / 1000;
       if (left_us <= 0) break;
@@ -381,12 +385,14 @@ class BusLink final : public ControllerLink {
       cmd_drive_ = d->drive_enable != 0;
       if (d->tick == tick) {
         got_current = true;
+        current_raw = c;
         rtt_ns_.push_back(now_ns() - t_pub);
       } else {
         ++cmd_wrong_tick_;
       }
     }
     drain_monitor(0);
+    if (got_current) compare_shadow(current_raw);
     if (!got_current) ++deadline_misses_;
     if (got_any) {
       no_cmd_ticks_ = 0;
@@ -414,7 +420,10 @@ class BusLink final : public ControllerLink {
   void fill_from_shadow(TickAnswer& a) const {
     a.status = (shadow_out_.ran_law ? shadow_out_.ctrl.status : 0u) | (shadow_out_.status & 0xFFFF0000u);
     a.demand_m = shadow_demand_m_;
-    a.yd_m = shadow_yd_m_;
+    // Before the node first ran the law (waiting for an outside FADEC) there is no reference:
+    // the trace then shows the measured position (e = measurement error only).
+    a.yd_m = shadow_has_yd_ ? shadow_yd_m_ : a.y_meas_m;
+    if (!shadow_has_yd_) a.demand_m = a.y_meas_m;
   }
 
   void compare_shadow(const can_frame& raw) {
@@ -444,6 +453,7 @@ class BusLink final : public ControllerLink {
         shadow_valid_ = true;
         shadow_demand_m_ = sst_.demand_applied_m;
         shadow_yd_m_ = out.ran_law ? out.ctrl.yd_m : shadow_yd_m_;
+        shadow_has_yd_ = shadow_has_yd_ || out.ran_law != 0;
       }
     }
   }
@@ -468,7 +478,11 @@ class BusLink final : public ControllerLink {
   // timeout_us > 0: keep reading until the bus has been quiet that long (end of the run).
   void drain_monitor(std::int64_t timeout_us) {
     can_frame c;
-    while (monitor_->receive(c, timeout_us) == Status::ok) on_monitor_frame(c);
+    const std::int64_t end = now_ns() + 2000000000;  // bounded even on a busy bus
+    while (monitor_->receive(c, timeout_us) == Status::ok) {
+      on_monitor_frame(c);
+      if (timeout_us > 0 && now_ns() > end) break;
+    }
   }
 
   bool drain_monitor_until_cmd(std::uint16_t tick) {
@@ -508,7 +522,7 @@ class BusLink final : public ControllerLink {
   std::optional<vsv_codec_status_t> last_status_;
   std::string fadec_error_, last_cmd_error_;
   vsv_node_output_t shadow_out_{};
-  bool shadow_valid_ = false;
+  bool shadow_valid_ = false, shadow_has_yd_ = false;
   double shadow_demand_m_ = 0.0, shadow_yd_m_ = 0.0;
   std::uint64_t shadow_compared_ = 0, shadow_mismatch_ = 0;
   std::uint64_t commands_ = 0, cmd_e2e_rejected_ = 0, cmd_decode_errors_ = 0, cmd_wrong_tick_ = 0;
