@@ -63,13 +63,14 @@ std::int32_t on_tick(void* ctx, const vsv_node_state_t* st, const vsv_node_outpu
   r->last_mode = out->mode;
   if (r->trace != nullptr) {
     const double yd = out->ran_law ? static_cast<double>(out->ctrl.yd_m) : 0.0;
-    if (std::fprintf(r->trace, "%llu,%u,%s,%u,%u,%.9g,%.9g,%.9g,0x%08x,%u,%lld\n",
+    if (std::fprintf(r->trace, "%llu,%u,%s,%u,%u,%.9g,%.9g,%.9g,0x%08x,%u,%lld,%lld\n",
                      static_cast<unsigned long long>(r->ticks), static_cast<unsigned>(out->tick),
                      vsv_node_mode_name(out->mode), static_cast<unsigned>(out->drive_enable),
                      static_cast<unsigned>(out->ran_law), static_cast<double>(out->u_v), yd,
                      static_cast<double>(st->demand_applied_m), static_cast<unsigned>(out->status),
                      static_cast<unsigned>(elapsed),
-                     static_cast<long long>(r->realtime ? (wake - deadline) / 1000 : 0)) < 0) {
+                     static_cast<long long>(r->realtime ? (wake - deadline) / 1000 : 0),
+                     static_cast<long long>(wake)) < 0) {
       r->trace_error = true;
     }
   }
@@ -188,7 +189,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::setvbuf(rec.trace, nullptr, _IOFBF, 1 << 16);
-    std::fprintf(rec.trace, "node_tick,cmd_tick,mode,drive_enable,ran_law,u_v,yd_m,demand_m,status,elapsed,jitter_us\n");
+    std::fprintf(rec.trace, "node_tick,cmd_tick,mode,drive_enable,ran_law,u_v,yd_m,demand_m,status,elapsed,jitter_us,wake_ns\n");
   }
   static vsv_node_state_t st;  // caller-owned, as on the MCU
   if (vsv_node_init(&cfg, &st) != VSV_OK) {

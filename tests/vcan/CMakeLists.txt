@@ -76,4 +76,6 @@ if(TARGET vsv-ctrl-node AND TARGET vsv-plant-node)
               ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
               ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
   set_tests_properties(vcan.two_node_lockstep vcan.two_node_faults PROPERTIES LABELS vcan TIMEOUT 150)
+  add_test(NAME vcan.node_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_cli_test.sh $<TARGET_FILE_DIR:vsv-sil>)
+  set_tests_properties(vcan.node_cli PROPERTIES LABELS vcan TIMEOUT 60)
 endif()

@@ -14,6 +14,9 @@
   killed --ctrl-trace FILE --report FILE --n N
       after the plant node was killed, the controller node held exactly N ticks and then entered
       FAILSAFE with SENSOR_TIMEOUT.
+  realtime --bus DIR
+      a realtime run's report is complete and consistent (jitter per tick, latencies, bus load
+      with stuff bits within the 111..135 bits of an 8-byte frame); the figures are printed.
   flushed --bus DIR [--ctrl-trace FILE --ctrl-report FILE]
       a run stopped by SIGTERM left complete files: verdict interrupted, trace.csv with a complete
       row per tick metrics.json counts, bus.log with frames_logged complete lines.
@@ -185,6 +188,27 @@ def check_flushed(a):
     print(msg)
 
 
+def check_realtime(a):
+    r = json.load(open(f"{a.bus}/realtime_report.json"))
+    m = json.load(open(f"{a.bus}/metrics.json"))
+    pj, cj, lat, load = r["plant_node"], r["controller_node"], r["latency_us"], r["bus_load"]
+    if pj["tick_jitter_us"]["count"] != m["ticks"]:
+        fail(f"plant jitter samples {pj['tick_jitter_us']['count']} != ticks {m['ticks']}")
+    for name, p in (("plant jitter", pj["tick_jitter_us"]), ("controller jitter", cj["tick_jitter_us"]),
+                    ("command latency", lat["controller_tick_to_command_at_plant"])):
+        if not p["count"] or not (0 <= p["p50"] <= p["p99"] <= p["max"]):
+            fail(f"{name}: {p}")
+    bits_per_frame = load["bits"] / load["frames"]
+    if not 111 <= bits_per_frame <= 135 or load["stuff_bits"] <= 0:
+        fail(f"bus load: {bits_per_frame} bits per frame, {load['stuff_bits']} stuff bits")
+    if not 0 < load["fraction_of_bitrate"] <= load["expected_worst_case_bps"] / load["bitrate_bps"] * 1.05:
+        fail(f"bus load {load['fraction_of_bitrate']} above the protocol's worst case")
+    print(f"realtime: plant jitter {pj['tick_jitter_us']}, late commands {pj['deadline_misses']}; controller "
+          f"jitter {cj['tick_jitter_us']}, misses {cj['deadline_misses']}; tick->command {lat['controller_tick_to_command_at_plant']}; "
+          f"bus {load['bits_per_s']:.0f} bit/s ({100 * load['fraction_of_bitrate']:.1f} % of {load['bitrate_bps']}), "
+          f"{bits_per_frame:.1f} bits/frame")
+
+
 def main():
     p = argparse.ArgumentParser()
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -205,9 +229,11 @@ def main():
     s.add_argument("--bus", required=True)
     s.add_argument("--ctrl-trace")
     s.add_argument("--ctrl-report")
+    s = sub.add_parser("realtime")
+    s.add_argument("--bus", required=True)
     a = p.parse_args()
     {"lockstep": check_lockstep, "cansend": check_cansend, "killed": check_killed,
-     "flushed": check_flushed}[a.cmd](a)
+     "flushed": check_flushed, "realtime": check_realtime}[a.cmd](a)
 
 
 if __name__ == "__main__":

@@ -28,6 +28,19 @@ wait_ticks() {  # FILE N: until the trace FILE has N rows
   echo "timeout waiting for $2 rows in $1" >&2; return 1
 }
 
+# --- 0. bad interfaces: a clear error naming the interface, exit 1 ------------------------
+expect_err() {  # PATTERN CMD...: exit status 1 and PATTERN on stderr
+  local pat=$1; shift
+  local rc=0 err
+  err=$("$@" 2>&1 >/dev/null) || rc=$?
+  [ $rc -eq 1 ] && grep -q -- "$pat" <<< "$err" || { echo "expected exit 1 and '$pat' from: $* (exit $rc): $err" >&2; exit 1; }
+  echo "ok: $* -> $(head -1 <<< "$err")"
+}
+expect_err "interface 'vcan9': no such interface" "$hil/vsv-ctrl-node" --bus vcan9 --controller rc
+expect_err "interface 'lo': is not a CAN interface" "$hil/vsv-ctrl-node" --bus lo --controller rc
+expect_err "--bus vcan9: .*no such" "$hil/vsv-plant-node" --bus vcan9 --controller rc --scenario nominal --out "$out/bad"
+expect_err "vsv-ctrl-node exited with status 1" "$hil/vsv-sil" run --bus vcan9 --controller rc --scenario nominal --out "$out/bad"
+
 # --- 1. cansend --------------------------------------------------------------------------
 d=$out/cansend; mkdir -p "$d"
 "$hil/vsv-ctrl-node" --bus "$iface" --controller rc "${rt[@]}" --phase-us 5000 --fadec-timeout-ticks 0 \
@@ -70,3 +83,9 @@ wait_ticks "$d/ctrl_trace.csv" 300 || { kill -KILL $sil; exit 1; }
 kill -TERM $sil
 rc=0; wait $sil || rc=$?
 [ $rc -eq 0 ] || { cat "$d/sil.err" >&2; echo "SIGTERM scene: vsv-sil exit $rc" >&2; exit 1; }
+
+# --- 4. realtime run through vsv-sil: the report (figures printed, not asserted) ----------
+d=$out/realtime; mkdir -p "$d"
+"$hil/vsv-sil" run --controller rc --scenario scenario1 "${rt[@]}" --duration 1 --bus "$iface" --out "$d" \
+    > "$d/sil.out" 2> "$d/sil.err" || { cat "$d/sil.err" >&2; echo "realtime scene failed" >&2; exit 1; }
+cat "$d/sil.out"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest vcan.two_node_faults (issue 6): in one UML guest boot, a cansend demand moves the rod,
 # a killed plant node leads the controller node to its timeout rule (N held ticks, then
-# FAILSAFE with SENSOR_TIMEOUT), and SIGTERM stops a run with every output complete.
+# FAILSAFE with SENSOR_TIMEOUT), SIGTERM stops a run with every output complete, bad interface
+# names give a clear error, and a realtime run reports jitter, misses, latency and bus load.
 #   two_node_faults_test.sh RUN_IN_UML HIL_DIR OUTDIR PYTHON CHECKER DBC
 set -euo pipefail
 [ $# -eq 6 ] || { echo "usage: $0 RUN_IN_UML HIL_DIR OUTDIR PYTHON CHECKER DBC" >&2; exit 2; }
@@ -32,4 +33,5 @@ PY
 "$python" "$checker" killed --ctrl-trace "$out/killed/ctrl_trace.csv" --report "$out/killed/ctrl_report.json" --n 5
 "$python" "$checker" flushed --bus "$out/sigterm" --ctrl-trace "$out/sigterm/ctrl_trace.csv" \
     --ctrl-report "$out/sigterm/ctrl_report.json"
+"$python" "$checker" realtime --bus "$out/realtime"
 rm -rf "$out"

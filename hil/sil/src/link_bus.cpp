@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <optional>
@@ -140,7 +141,12 @@ class BusLink final : public ControllerLink {
     monitor_ = open_bus(bs_.interface, std::nullopt, 4 << 20);
     sensor_ = std::make_unique<SensorInterfaceNode>(*sensor_bus_, ticks_per(0.010, ctx.tick_us));
     fadec_ = std::make_unique<FadecNode>(*fadec_bus_, ticks_per(0.010, ctx.tick_us));
-    if (!ctx.bus_log_path.empty()) logger_ = std::make_unique<transport::CandumpLogger>(ctx.bus_log_path);
+    if (!ctx.bus_log_path.empty()) {
+      logger_ = std::make_unique<transport::CandumpLogger>(ctx.bus_log_path);
+      const std::string& p = ctx.bus_log_path;
+      const auto slash = p.find_last_of('/');
+      timing_path_ = (slash == std::string::npos ? std::string() : p.substr(0, slash + 1)) + "plant_timing.csv";
+    }
     const std::int32_t rc = vsv_node_init(&ncfg_, &sst_);
     if (rc != VSV_OK) throw SilError("shadow node: configuration invalid (code " + std::to_string(rc) + ")");
     rx_cmd_cfg_.data_id = VSV_CODEC_DATA_ID(VSV_CODEC_ID_CMD);
@@ -188,6 +194,18 @@ class BusLink final : public ControllerLink {
     // is queued.
     drain_monitor(stop_requested() || bs_.realtime ? 0 : 100000);
     if (logger_ && !logger_->close()) throw std::runtime_error("bus.log: " + logger_->error());
+    if (bs_.realtime && !timing_path_.empty()) {
+      // Per tick: when the sensor frames went out and the tick's VSV_CMD came in (CLOCK_MONOTONIC,
+      // the clock the controller node's trace uses too; vsv-sil run --bus joins them).
+      std::FILE* f = std::fopen(timing_path_.c_str(), "w");
+      if (f == nullptr) throw std::runtime_error(timing_path_ + ": cannot open");
+      std::fprintf(f, "tick,publish_ns,cmd_recv_ns\n");
+      for (const auto& t : timing_) {
+        std::fprintf(f, "%llu,%lld,%lld\n", static_cast<unsigned long long>(t.k), static_cast<long long>(t.pub),
+                     static_cast<long long>(t.recv));
+      }
+      if (std::fclose(f) != 0) throw std::runtime_error(timing_path_ + ": write failed");
+    }
     print_report();
   }
 
@@ -367,9 +385,10 @@ class BusLink final : public ControllerLink {
     bool got_current = false;
     bool got_any = false;
     can_frame current_raw{};
+    std::int64_t t_recv = -1;
     while (!got_current) {
-      const std::int64_t left_us = (next_deadline_ns_ - now_ns()) / 1000;
-      if (left_us <= 0) break;
+      // Past the deadline (an overrun) the queue is still read, without waiting.
+      const std::int64_t left_us = std::max<std::int64_t>(0, (next_deadline_ns_ - now_ns()) / 1000);
       can_frame c;
       const Status st = sensor_bus_->receive(c, left_us);
       if (st == Status::interrupted || stop_requested()) {
@@ -386,12 +405,14 @@ class BusLink final : public ControllerLink {
       if (d->tick == tick) {
         got_current = true;
         current_raw = c;
-        rtt_ns_.push_back(now_ns() - t_pub);
+        t_recv = now_ns();
+        rtt_ns_.push_back(t_recv - t_pub);
       } else {
         ++cmd_wrong_tick_;
       }
     }
     drain_monitor(0);
+    timing_.push_back({k, t_pub, t_recv});
     if (got_current) compare_shadow(current_raw);
     if (!got_current) ++deadline_misses_;
     if (got_any) {
@@ -535,6 +556,12 @@ class BusLink final : public ControllerLink {
   std::vector<std::int64_t> jitter_ns_, rtt_ns_;
   std::uint64_t deadline_misses_ = 0, wake_overruns_ = 0, held_ticks_ = 0;
   std::uint32_t no_cmd_ticks_ = 0;
+  struct Timing {
+    std::uint64_t k;
+    std::int64_t pub, recv;
+  };
+  std::vector<Timing> timing_;
+  std::string timing_path_;
   double cmd_u_v_ = 0.0;
   bool cmd_drive_ = false;
 };

@@ -5,12 +5,17 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_internal.hpp"
 #include "vsv/sil/bus_link.hpp"
@@ -111,6 +116,103 @@ int wait_for(pid_t pid, int timeout_ms) {
   }
 }
 
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream f(p);
+  std::string line;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::size_t pos = 0;
+    for (;;) {
+      const std::size_t c = line.find(',', pos);
+      cells.push_back(line.substr(pos, c == std::string::npos ? std::string::npos : c - pos));
+      if (c == std::string::npos) break;
+      pos = c + 1;
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+nlohmann::ordered_json pct_us(std::vector<std::int64_t> v) {
+  nlohmann::ordered_json j;
+  j["count"] = v.size();
+  if (v.empty()) return j;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+    return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1e3;
+  };
+  j["p50"] = at(0.5);
+  j["p99"] = at(0.99);
+  j["max"] = static_cast<double>(v.back()) / 1e3;
+  return j;
+}
+
+// Realtime runs: joins the plant node's plant_timing.csv and the controller node's trace (both
+// on CLOCK_MONOTONIC of one machine) into the one-way frame latencies, and writes
+// realtime_report.json with both nodes' jitter, deadline misses and the bus load.
+void realtime_report(const fs::path& outp, std::ostream& out, std::ostream& err) {
+  try {
+    const auto plant = read_csv(outp / "plant_timing.csv");
+    const auto ctrl = read_csv(outp / "ctrl_trace.csv");
+    if (plant.size() < 2 || ctrl.size() < 2) {
+      err << "vsv-sil: realtime report: no timing rows\n";
+      return;
+    }
+    std::vector<std::int64_t> pub(plant.size() - 1, -1), recv(plant.size() - 1, -1);
+    for (std::size_t i = 1; i < plant.size(); ++i) {
+      const std::size_t k = std::stoull(plant[i][0]);
+      if (k < pub.size()) {
+        pub[k] = std::stoll(plant[i][1]);
+        recv[k] = std::stoll(plant[i][2]);
+      }
+    }
+    // ctrl trace columns: node_tick,cmd_tick,mode,drive_enable,ran_law,...,wake_ns (last)
+    std::vector<std::int64_t> sensor_age, cmd_latency;
+    std::uint64_t base = 0;
+    long last16 = -1;
+    for (std::size_t i = 1; i < ctrl.size(); ++i) {
+      const auto& r = ctrl[i];
+      if (r.size() < 12 || r[4] != "1") continue;  // only ticks that consumed a fresh set
+      const long t16 = std::stol(r[1]);
+      if (last16 >= 0 && t16 + 32768 < last16) base += 65536;
+      last16 = t16;
+      const std::uint64_t k = base + static_cast<std::uint64_t>(t16);
+      const std::int64_t wake = std::stoll(r.back());
+      if (k >= pub.size() || pub[k] < 0) continue;
+      sensor_age.push_back(wake - pub[k]);
+      if (recv[k] >= 0) cmd_latency.push_back(recv[k] - wake);
+    }
+    std::ifstream mf(outp / "metrics.json"), cf(outp / "ctrl_report.json");
+    const auto m = nlohmann::ordered_json::parse(mf);
+    const auto c = nlohmann::ordered_json::parse(cf);
+    nlohmann::ordered_json j;
+    j["plant_node"] = m["bus"]["realtime"];
+    j["controller_node"] = {{"tick_jitter_us", c["tick_jitter_us"]}, {"deadline_misses", c["deadline_misses"]},
+                            {"held_ticks", c["held_ticks"]}, {"final_mode", c["final_mode"]}};
+    j["latency_us"] = {
+        {"sensor_frames_to_controller_tick", pct_us(sensor_age)},
+        {"controller_tick_to_command_at_plant", pct_us(cmd_latency)},
+        {"note", "CLOCK_MONOTONIC of one machine; the first includes the controller's deadline phase"}};
+    j["bus_load"] = m["bus"]["bus_load"];
+    std::ofstream f(outp / "realtime_report.json");
+    f << j.dump(2) << "\n";
+    out << "vsv-sil: realtime report (" << (outp / "realtime_report.json").string() << "):\n"
+        << "  plant tick jitter [us] " << j["plant_node"]["tick_jitter_us"].dump() << ", commands late "
+        << j["plant_node"]["deadline_misses"].dump() << "\n"
+        << "  controller tick jitter [us] " << j["controller_node"]["tick_jitter_us"].dump()
+        << ", deadline misses " << j["controller_node"]["deadline_misses"].dump() << "\n"
+        << "  controller tick -> VSV_CMD at the plant [us] "
+        << j["latency_us"]["controller_tick_to_command_at_plant"].dump() << "\n"
+        << "  bus load " << j["bus_load"]["bits_per_s"].dump() << " bit/s = "
+        << j["bus_load"]["fraction_of_bitrate"].dump() << " of " << j["bus_load"]["bitrate_bps"].dump()
+        << " bit/s\n";
+  } catch (const std::exception& e) {
+    err << "vsv-sil: realtime report failed: " << e.what() << "\n";
+  }
+}
+
 }  // namespace
 
 int run_two_nodes(const RunCli& rc, int argc, char** argv, std::ostream& out, std::ostream& err) {
@@ -192,6 +294,7 @@ int run_two_nodes(const RunCli& rc, int argc, char** argv, std::ostream& out, st
   g_forward_pids_n = 0;
   out << "vsv-sil run --bus " << r.bus.interface << ": plant node exit " << pcode << ", controller node exit "
       << ccode << ", outputs in " << r.out_dir << "\n";
+  if (r.bus.realtime && (pcode == 0 || pcode == 2)) realtime_report(outp, out, err);
   if (ccode != 0 && pcode == 0) return 3;
   return pcode;
 }
