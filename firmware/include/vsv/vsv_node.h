@@ -74,11 +74,10 @@
  * unpack), FADEC_DMD through vsv_e2e_check + vsv_codec_decode_dmd. vsv_node_tick O(1): one
  * vsv_controller_step (+ set_demand / init on changes), VSV_CMD by vsv_codec_encode_cmd_fast,
  * VSV_STATUS by vsv_codec_encode_status. No heap, no recursion, no loops except over the 3
- * sensors / 4 receivers (init, resets) and <= 8
- * bytes. Measured on Cortex-M4F (-Os, unicorn, tools/mcu): ~160 instructions per sensor frame
- * in vsv_node_on_frame, vsv_node_tick ~290 + vsv_controller_step (~1,110 per tick in all with
- * the HTI law, ~1,350 with RC; docs/mcu.md); flash ~4.5 KiB for node + controller-role codec +
- * E2E; state 364 bytes.
+ * sensors / 4 receivers (init, resets) and <= 8 bytes. Measured on Cortex-M4F (-Os, unicorn,
+ * tools/mcu): ~160 instructions per sensor frame in vsv_node_on_frame, vsv_node_tick ~290 +
+ * vsv_controller_step (~1,110 per tick in all with the HTI law, ~1,350 with RC; docs/mcu.md);
+ * flash ~4.5 KiB for node + controller-role codec + E2E; state 364 bytes.
  * Thread safety: not re-entrant on one state; call on_frame and tick from the same context
  * (the port's main loop), never from an interrupt. Ownership: config and state caller-owned;
  * the config must stay unchanged between init and the last call.
