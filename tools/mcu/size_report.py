@@ -19,6 +19,9 @@ Budgets are enforced (--check) for the node image of each core running the law m
 the float law on the Cortex-M4F, the fixed-point law on the Cortex-M0+. A Cortex-M0+ image
 built with the float law (soft-float; what exists until a fixed-point node does) is reported
 with its verdict but not enforced. Bench images are reported for reference only.
+The fixed-point images of an M0+ build (vsv_mcu_build_q.json: the node image on the fixed law
+vsv_fw_q_<part>.elf and its benches) are reported too; the node image's budget is enforced with
+--check-fixed (not by default while it is over budget: docs/mcu.md says why).
 
 Per-function frames come from the compiler's -fstack-usage files (.su) where they exist, else
 (libgcc, newlib) from the push / vpush / sub sp instructions of the function's disassembly
