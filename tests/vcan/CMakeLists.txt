@@ -62,17 +62,23 @@ set_tests_properties(vcan.socketcan_bus vcan.candump_capture vcan.uml_runner PRO
     LABELS vcan TIMEOUT 120)
 
 # --- issue 6: two node processes over vcan (docs/two-node.md) ---------------------------------
-# vsv-sil, vsv-ctrl-node and vsv-plant-node run in the guest (under VSV_SANITIZE built without
-# ASan: see hil/nodes/CMakeLists.txt).
+# vsv-sil, vsv-ctrl-node and vsv-plant-node run in the guest (under VSV_SANITIZE the copies
+# without ASan in hil/guest: see hil/nodes/CMakeLists.txt). vcan.node_cli runs on the host
+# (ASan'd programs under VSV_SANITIZE).
 if(TARGET vsv-ctrl-node AND TARGET vsv-plant-node)
+  if(TARGET vsv-sil-guest)
+    set(_sil_guest vsv-sil-guest)  # VSV_SANITIZE: the no-ASan copies in hil/guest
+  else()
+    set(_sil_guest vsv-sil)
+  endif()
   add_test(NAME vcan.two_node_lockstep
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_node_lockstep_test.sh
-              ${VSV_RUN_IN_UML} $<TARGET_FILE:vsv-sil> ${CMAKE_CURRENT_BINARY_DIR}/two_node_lockstep
+              ${VSV_RUN_IN_UML} $<TARGET_FILE:${_sil_guest}> ${CMAKE_CURRENT_BINARY_DIR}/two_node_lockstep
               ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
               ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
   add_test(NAME vcan.two_node_faults
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_node_faults_test.sh
-              ${VSV_RUN_IN_UML} $<TARGET_FILE_DIR:vsv-sil> ${CMAKE_CURRENT_BINARY_DIR}/two_node_faults
+              ${VSV_RUN_IN_UML} $<TARGET_FILE_DIR:${_sil_guest}> ${CMAKE_CURRENT_BINARY_DIR}/two_node_faults
               ${VSV_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_two_node.py
               ${VSV_SOURCE_DIR}/firmware/codec/vsv_eha.dbc)
   set_tests_properties(vcan.two_node_lockstep vcan.two_node_faults PROPERTIES LABELS vcan TIMEOUT 150)

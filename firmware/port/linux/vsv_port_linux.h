@@ -31,8 +31,8 @@
  * (no SA_RESTART, so a blocking wait returns); vsv_port_linux_stop_requested() reads it.
  *
  * Ownership/threads: process-wide singleton (one socket, one timer), main loop only.
- * Language: this file and vsv_port_linux.c are C99; the SocketCAN calls (vsv_port_socketcan.c)
- * are C11 because <linux/can.h> uses an anonymous union.
+ * Language: C99 (firmware flags). The SocketCAN calls are in vsv_port_socketcan.c, also C99:
+ * <linux/can.h>'s anonymous union is a system-header extension GCC/Clang accept.
  */
 #ifndef VSV_PORT_LINUX_H
 #define VSV_PORT_LINUX_H

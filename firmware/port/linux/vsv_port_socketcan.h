@@ -1,7 +1,7 @@
 /**
  * @file vsv_port_socketcan.h
- * @brief Internal to the Linux port: the SocketCAN system calls (vsv_port_socketcan.c, C11
- *        because <linux/can.h> has an anonymous union). Not a public header.
+ * @brief Internal to the Linux port: the SocketCAN system calls (vsv_port_socketcan.c).
+ *        Not a public header.
  */
 #ifndef VSV_PORT_SOCKETCAN_H
 #define VSV_PORT_SOCKETCAN_H
