@@ -236,8 +236,6 @@ int main(int argc, char** argv) {
     j["tick_jitter_us"] = pct_us(rec.jitter_ns);
     j["deadline_misses"] = ps.tick_overruns;
   }
-  const double bits = static_cast<double>(ps.tx_frames) * vsv::sil::kWorstCaseBits8;
-  j["tx_worst_case_bits"] = bits;
   if (!report_path.empty()) {
     std::ofstream f(report_path);
     f << j.dump(2) << "\n";

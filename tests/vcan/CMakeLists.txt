@@ -66,6 +66,9 @@ set_tests_properties(vcan.socketcan_bus vcan.candump_capture vcan.uml_runner PRO
 # without ASan in hil/guest: see hil/nodes/CMakeLists.txt). vcan.node_cli runs on the host
 # (ASan'd programs under VSV_SANITIZE).
 if(TARGET vsv-ctrl-node AND TARGET vsv-plant-node)
+  # Host parts of issue 6 (no kernel CAN needed): bus-load bit counts, the port's errors.
+  vsv_add_gtest(vsv_two_node_host_test LABEL sil SOURCES two_node_host_test.cpp LIBS vsv_sil vsv_port_linux)
+  vsv_host_flags(vsv_two_node_host_test)
   if(TARGET vsv-sil-guest)
     set(_sil_guest vsv-sil-guest)  # VSV_SANITIZE: the no-ASan copies in hil/guest
   else()

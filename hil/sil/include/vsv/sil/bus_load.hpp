@@ -30,9 +30,10 @@ struct BusLoad {
   void add(const can_frame& f);
 };
 
-/// Expected worst-case load of the protocol at tick_us [bit/s]: 4 frames per tick (VSV_CMD and
-/// the three sensor frames) + EHA_PRESS, FADEC_DMD and VSV_STATUS at most 100 Hz each
-/// (VSV_STATUS once per 10 ticks when that is more often than 100 Hz).
+/// Expected worst-case load of the protocol at tick_us [bit/s], 135 bits per frame: 4 frames per
+/// tick (VSV_CMD and the three sensor frames) + EHA_PRESS and FADEC_DMD every 10 ms (at most
+/// once per tick) + VSV_STATUS every 10 ticks. 1 ms: 4300 frames/s = 580.5 kbit/s
+/// (docs/can-protocol.md).
 double expected_worst_case_bps(std::int64_t tick_us);
 
 }  // namespace vsv::sil
