@@ -19,18 +19,18 @@ values:
   smc_ks2: 1
   smc_ks3_s: 0.1
   smc_eps_kgm: 0.1
-  rc_k11: 3600
-  rc_k12: 120
+  rc_k11: 576
+  rc_k12: 26.4
   rc_k2: 100
-  rc_k3: 150
-  rc_beta1: 3.9e6
+  rc_k3: 30
+  rc_beta1: 9.95e4
   rc_beta2: 10
-  rc_eps1: 1.2e-3
+  rc_eps1: 0.0469
   rc_eps2: 1000
-  rc_eps3: 0.163
+  rc_eps3: 4.16
   rc_q11: 1.0
-  rc_q12: 8.3e-4
-  rc_q2: 2.0e-2
+  rc_q12: 3.65e-4
+  rc_q2: 2.0e-4
   rc_q3: 1.0
   rc_load_est_w_rad_s: 188
   rc_dist_bw_rad_s: 31.4

@@ -27,10 +27,10 @@ values:
   rc_beta2: 10
   rc_eps1: 0.096
   rc_eps2: 1000
-  rc_eps3: 0.163
+  rc_eps3: 12.5
   rc_q11: 1.0
   rc_q12: 7.5e-3
-  rc_q2: 2.0e-2
+  rc_q2: 2.0e-4
   rc_q3: 1.0
   rc_load_est_w_rad_s: 40
   rc_dist_bw_rad_s: 8

@@ -7,7 +7,7 @@
 #define VSV_MCU_Q_CONFIG_GEN_H
 
 /* CRC-32 of the float config (law RC) the table was converted from */
-#define VSV_MCU_Q_GEN_RC_FLOAT_CRC32 0x71DC4ECFu
+#define VSV_MCU_Q_GEN_RC_FLOAT_CRC32 0x81ED5AE7u
 #define VSV_MCU_Q_GEN_RC \
   { \
     .law = 0u, \
@@ -49,31 +49,31 @@
       .g_am_w = {31679, 15u}, \
       .g_am_x2 = {29152, 19u}, \
       .g_m_acc = {16384, 24u}, \
-      .g_s1_ey = {16734, 12u}, \
-      .g_s1_ev = {17796, 13u}, \
-      .rho1 = 289165, \
-      .g_rho1_s = {18073, 22u}, \
-      .g_fb_ey = {-18733, 20u}, \
-      .g_fb_ev = {-19968, 21u}, \
+      .g_s1_ey = {21397, 15u}, \
+      .g_s1_ev = {31388, 16u}, \
+      .rho1 = 289012, \
+      .g_rho1_s = {18063, 22u}, \
+      .g_fb_ey = {-23960, 23u}, \
+      .g_fb_ev = {-17571, 23u}, \
       .g_jerk = {16384, 22u}, \
       .g_bpc_acc = {32000, 19u}, \
       .g_k_v = {21865, 22u}, \
-      .g_ad_ev = {-18733, 20u}, \
-      .g_ad_edd = {-19968, 21u}, \
-      .g_sl_ev = {28995, 22u}, \
-      .g_sl_edd = {30836, 23u}, \
+      .g_ad_ev = {-23960, 23u}, \
+      .g_ad_edd = {-17571, 23u}, \
+      .g_sl_ev = {18527, 24u}, \
+      .g_sl_edd = {27179, 25u}, \
       .g_half_t_u1d = {16777, 21u}, \
-      .g_s2_z2 = {30301, 15u}, \
+      .g_s2_z2 = {19392, 21u}, \
       .rho2 = 288968, \
       .g_rho2_s = {18061, 22u}, \
-      .g_u22_z2 = {-16777, 23u}, \
+      .g_u22_z2 = {-21475, 30u}, \
       .g_uk_w = {24999, 14u}, \
       .g_uk_u2d = {17346, 14u}, \
       .g_uk_x2 = {23005, 18u}, \
-      .g_uk_z3 = {20211, 10u}, \
+      .g_uk_z3 = {32337, 13u}, \
       .rho3_0 = 476625, \
       .g_rho3_u = {19859, 17u}, \
-      .g_t3_z3 = {20371, 14u}, \
+      .g_t3_z3 = {31928, 17u}, \
       .u_max = 35389440, \
       .g_b3_du = {31130, 15u}, \
       .g_t_u2d = {16777, 21u}, \
@@ -97,7 +97,7 @@
   }
 
 /* CRC-32 of the float config (law SMC) the table was converted from */
-#define VSV_MCU_Q_GEN_SMC_FLOAT_CRC32 0xAB5DA645u
+#define VSV_MCU_Q_GEN_SMC_FLOAT_CRC32 0x5B6CB26Du
 #define VSV_MCU_Q_GEN_SMC \
   { \
     .law = 2u, \
@@ -187,7 +187,7 @@
   }
 
 /* CRC-32 of the float config (law HTI) the table was converted from */
-#define VSV_MCU_Q_GEN_HTI_FLOAT_CRC32 0xC61D5200u
+#define VSV_MCU_Q_GEN_HTI_FLOAT_CRC32 0x362C4628u
 #define VSV_MCU_Q_GEN_HTI \
   { \
     .law = 3u, \
