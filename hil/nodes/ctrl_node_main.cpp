@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "vsv/sil/bus_load.hpp"
+#include "vsv/sil/metrics_json.hpp"
 #include "vsv/sil/node_setup.hpp"
 #include "vsv/sil/run.hpp"
 #include "vsv_linux_main.h"
@@ -76,26 +77,6 @@ std::int32_t on_tick(void* ctx, const vsv_node_state_t* st, const vsv_node_outpu
   }
   ++r->ticks;
   return (r->max_ticks != 0 && r->ticks >= r->max_ticks) ? 1 : 0;
-}
-
-nlohmann::ordered_json pct_us(std::vector<std::int64_t> v) {
-  nlohmann::ordered_json j;
-  j["count"] = v.size();
-  if (v.empty()) {
-    j["p50"] = nullptr;
-    j["p99"] = nullptr;
-    j["max"] = nullptr;
-    return j;
-  }
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-    return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1e3;
-  };
-  j["p50"] = at(0.5);
-  j["p99"] = at(0.99);
-  j["max"] = static_cast<double>(v.back()) / 1e3;
-  return j;
 }
 
 }  // namespace
@@ -233,7 +214,7 @@ int main(int argc, char** argv) {
   j["port"] = {{"rx_frames", ps.rx_frames}, {"rx_discarded", ps.rx_discarded}, {"rx_overruns", ps.rx_overruns},
                {"tx_frames", ps.tx_frames}, {"tx_dropped", ps.tx_dropped}, {"tick_overruns", ps.tick_overruns}};
   if (realtime) {
-    j["tick_jitter_us"] = pct_us(rec.jitter_ns);
+    j["tick_jitter_us"] = vsv::sil::percentiles_us(rec.jitter_ns);
     j["deadline_misses"] = ps.tick_overruns;
   }
   if (!report_path.empty()) {

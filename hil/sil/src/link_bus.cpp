@@ -32,6 +32,7 @@
 #include "controller_setup.hpp"
 #include "vsv/sil/bus_link.hpp"
 #include "vsv/sil/bus_load.hpp"
+#include "vsv/sil/metrics_json.hpp"
 #include "vsv/sil/node_setup.hpp"
 #include "vsv/sil/peer_nodes.hpp"
 #include "vsv/sil/trace.hpp"
@@ -90,26 +91,6 @@ std::unique_ptr<SocketCanBus> open_bus(const std::string& iface, std::optional<s
   } catch (const transport::TransportError& e) {
     throw SilError(std::string("--bus ") + iface + ": " + e.what());
   }
-}
-
-nlohmann::ordered_json percentiles_us(std::vector<std::int64_t> v) {
-  nlohmann::ordered_json j;
-  j["count"] = v.size();
-  if (v.empty()) {
-    j["p50"] = nullptr;
-    j["p99"] = nullptr;
-    j["max"] = nullptr;
-    return j;
-  }
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-    return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1e3;
-  };
-  j["p50"] = at(0.50);
-  j["p99"] = at(0.99);
-  j["max"] = static_cast<double>(v.back()) / 1e3;
-  return j;
 }
 
 bool is_node_frame(std::uint16_t id) {

@@ -1,6 +1,7 @@
 // JSON form of the metrics (see include/vsv/sil/metrics_json.hpp).
 #include "vsv/sil/metrics_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vsv::sil {
@@ -31,6 +32,26 @@ nlohmann::ordered_json metrics_to_json(const std::optional<Metrics>& om) {
   j["du_rms_v"] = num(m.du_rms_v);
   j["steady_window_s"] = {num(m.steady_window_start_s), num(m.steady_window_end_s)};
   j["samples"] = m.samples;
+  return j;
+}
+
+nlohmann::ordered_json percentiles_us(std::vector<std::int64_t> v) {
+  nlohmann::ordered_json j;
+  j["count"] = v.size();
+  if (v.empty()) {
+    j["p50"] = nullptr;
+    j["p99"] = nullptr;
+    j["max"] = nullptr;
+    return j;
+  }
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+    return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1e3;
+  };
+  j["p50"] = at(0.50);
+  j["p99"] = at(0.99);
+  j["max"] = static_cast<double>(v.back()) / 1e3;
   return j;
 }
 

@@ -20,6 +20,7 @@
 #include "cli_internal.hpp"
 #include "vsv/sil/bus_link.hpp"
 #include "vsv/sil/cli.hpp"
+#include "vsv/sil/metrics_json.hpp"
 
 extern char** environ;
 
@@ -134,21 +135,6 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   return rows;
 }
 
-nlohmann::ordered_json pct_us(std::vector<std::int64_t> v) {
-  nlohmann::ordered_json j;
-  j["count"] = v.size();
-  if (v.empty()) return j;
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-    return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1e3;
-  };
-  j["p50"] = at(0.5);
-  j["p99"] = at(0.99);
-  j["max"] = static_cast<double>(v.back()) / 1e3;
-  return j;
-}
-
 // Realtime runs: joins the plant node's plant_timing.csv and the controller node's trace (both
 // on CLOCK_MONOTONIC of one machine) into the one-way frame latencies, and writes
 // realtime_report.json with both nodes' jitter, deadline misses and the bus load.
@@ -192,8 +178,8 @@ void realtime_report(const fs::path& outp, std::ostream& out, std::ostream& err)
     j["controller_node"] = {{"tick_jitter_us", c["tick_jitter_us"]}, {"deadline_misses", c["deadline_misses"]},
                             {"held_ticks", c["held_ticks"]}, {"final_mode", c["final_mode"]}};
     j["latency_us"] = {
-        {"sensor_frames_to_controller_tick", pct_us(sensor_age)},
-        {"controller_tick_to_command_at_plant", pct_us(cmd_latency)},
+        {"sensor_frames_to_controller_tick", percentiles_us(sensor_age)},
+        {"controller_tick_to_command_at_plant", percentiles_us(cmd_latency)},
         {"note", "CLOCK_MONOTONIC of one machine; the first includes the controller's deadline phase"}};
     j["bus_load"] = m["bus"]["bus_load"];
     std::ofstream f(outp / "realtime_report.json");

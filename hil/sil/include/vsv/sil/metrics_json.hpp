@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "vsv/sil/metrics.hpp"
 
@@ -13,5 +15,10 @@ namespace vsv::sil {
 ///  "max_abs_u_v", "rms_u_v", "chatter", "chatter_tv_v_s", "steady_window_s": [a, b]};
 /// null if there are no metrics.
 nlohmann::ordered_json metrics_to_json(const std::optional<Metrics>& m);
+
+/// {"count", "p50", "p99", "max"} of durations given in ns, reported in µs (nearest-rank
+/// percentiles); p50/p99/max are null for an empty sample. Used by every real-time report
+/// (tick jitter, round trip, frame latency).
+nlohmann::ordered_json percentiles_us(std::vector<std::int64_t> samples_ns);
 
 }  // namespace vsv::sil
