@@ -209,8 +209,7 @@ int main(int argc, char** argv) {
   j["failsafe_node_tick"] = rec.failsafe_tick >= 0 ? nlohmann::ordered_json(rec.failsafe_tick) : nlohmann::ordered_json();
   j["failsafe_status"] = rec.failsafe_status;
   j["held_before_failsafe"] = rec.held_before_failsafe;
-  j["node"] = {{"ticks", st.counters.ticks}, {"rx_accepted", st.counters.rx_accepted},
-               {"rx_rejected", st.counters.rx_rejected}, {"ticks_held", st.counters.ticks_held}};
+  j["node"] = vsv::sil::node_counters_json(st);
   j["port"] = {{"rx_frames", ps.rx_frames}, {"rx_discarded", ps.rx_discarded}, {"rx_overruns", ps.rx_overruns},
                {"tx_frames", ps.tx_frames}, {"tx_dropped", ps.tx_dropped}, {"tick_overruns", ps.tick_overruns}};
   if (realtime) {

@@ -205,12 +205,7 @@ class BusLink final : public ControllerLink {
     c["decode_errors"] = cmd_decode_errors_;
     c["wrong_tick"] = cmd_wrong_tick_;
     j["commands"] = c;
-    nlohmann::ordered_json n;
-    n["ticks"] = sst_.counters.ticks;
-    n["rx_accepted"] = sst_.counters.rx_accepted;
-    n["rx_rejected"] = sst_.counters.rx_rejected;
-    n["ticks_held"] = sst_.counters.ticks_held;
-    n["mode"] = vsv_node_mode_name(sst_.mode);
+    nlohmann::ordered_json n = node_counters_json(sst_);
     n["cmd_compared"] = shadow_compared_;
     n["shadow_mismatch"] = shadow_mismatch_;
     j["shadow_node"] = n;

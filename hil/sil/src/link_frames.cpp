@@ -4,6 +4,7 @@
 
 #include "controller_setup.hpp"
 #include "vsv/sil/peer_nodes.hpp"
+#include "vsv/sil/node_setup.hpp"
 #include "vsv/transport/candump_log.hpp"
 #include "vsv/transport/in_process_bus.hpp"
 #include "vsv/vsv_node.h"
@@ -133,12 +134,7 @@ class FrameLink final : public ControllerLink {
     j["frames_logged"] = frames_logged();
     j["sensor_interface"] = sensor_.stats();
     j["fadec"] = fadec_.stats();
-    nlohmann::ordered_json n;
-    n["ticks"] = nst_.counters.ticks;
-    n["rx_accepted"] = nst_.counters.rx_accepted;
-    n["rx_rejected"] = nst_.counters.rx_rejected;
-    n["ticks_held"] = nst_.counters.ticks_held;
-    n["mode"] = vsv_node_mode_name(nst_.mode);
+    nlohmann::ordered_json n = node_counters_json(nst_);
     n["rx_dropped_non_classic"] = rx_dropped_;
     j["controller_node"] = n;
     return j;

@@ -56,4 +56,14 @@ vsv_node_config_t build_node_config(const RunSpec& spec) {
   return n;
 }
 
+nlohmann::ordered_json node_counters_json(const vsv_node_state_t& st) {
+  nlohmann::ordered_json n;
+  n["ticks"] = st.counters.ticks;
+  n["rx_accepted"] = st.counters.rx_accepted;
+  n["rx_rejected"] = st.counters.rx_rejected;
+  n["ticks_held"] = st.counters.ticks_held;
+  n["mode"] = vsv_node_mode_name(st.mode);
+  return n;
+}
+
 }  // namespace vsv::sil
