@@ -7,6 +7,48 @@ typedef char vsv_q_arith_shift_check[((-8 >> 1) == -4) ? 1 : -1];
 /* ... and on the modulo conversion of an out-of-range unsigned value to int32_t (vsv_q_add). */
 typedef char vsv_q_modulo_conv_check[((int32_t)(uint32_t)0xFFFFFFFFu == -1) ? 1 : -1];
 
+int32_t vsv_q_mul_w32(int32_t a, int32_t b, uint32_t shift) {
+  /* |a|, |b| <= 2^31 as unsigned words; halves ah, bh <= 2^15 */
+  const uint32_t ua = (a < 0) ? 0u - (uint32_t)a : (uint32_t)a;
+  const uint32_t ub = (b < 0) ? 0u - (uint32_t)b : (uint32_t)b;
+  const uint32_t al = ua & 0xFFFFu, ah = ua >> 16, bl = ub & 0xFFFFu, bh = ub >> 16;
+  const uint32_t mid = al * bh + ah * bl; /* each < 2^31 (ah, bh <= 2^15): no carry */
+  uint32_t pl = al * bl;
+  uint32_t ph = ah * bh + (mid >> 16);  /* |a b| <= 2^62: ph <= 2^30 */
+  uint32_t t = pl + (mid << 16);
+  ph += (t < pl) ? 1u : 0u;
+  pl = t;
+  if ((a < 0) != (b < 0)) { /* two's complement negation of the 64-bit word ph:pl */
+    ph = ~ph + ((pl == 0u) ? 1u : 0u);
+    pl = 0u - pl;
+  }
+  if (shift > 62u) shift = 62u;
+  if (shift != 0u) {
+    /* + 2^(shift-1) (round half up; |p| + 2^61 < 2^63: no overflow), then >> shift */
+    if (shift <= 32u) {
+      t = pl + (1u << (shift - 1u));
+      ph += (t < pl) ? 1u : 0u;
+      pl = t;
+    } else {
+      ph += 1u << (shift - 33u);
+    }
+    if (shift < 32u) {
+      pl = (pl >> shift) | (ph << (32u - shift));
+      ph = (uint32_t)((int32_t)ph >> shift);
+    } else {
+      pl = (uint32_t)((int32_t)ph >> (shift - 32u));
+      ph = (uint32_t)((int32_t)ph >> 31);
+    }
+  }
+  /* saturate the 64-bit word ph:pl to int32 */
+  if ((int32_t)ph < 0) {
+    if (ph != 0xFFFFFFFFu || pl < 0x80000000u) return INT32_MIN;
+  } else if (ph != 0u || pl > 0x7FFFFFFFu) {
+    return INT32_MAX;
+  }
+  return (int32_t)pl;
+}
+
 int32_t vsv_q_div(int32_t num, int32_t den, uint32_t shift) {
   uint64_t n_mag;
   uint64_t d_mag;

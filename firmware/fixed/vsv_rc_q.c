@@ -19,7 +19,9 @@ static inline VSV_Q_ALWAYS_INLINE int32_t ap(vsv_q_gain_t g, int32_t x) {
   return vsv_q_mul_fast(x, g.k, g.shift);
 }
 static int fast_ok(vsv_q_gain_t g) { return (g.k >= -32767 && g.k <= 32767 && g.shift <= 46u) ? 1 : 0; }
-static int32_t add3(int32_t a, int32_t b, int32_t c) { return vsv_q_add(vsv_q_add(a, b), c); }
+static inline VSV_Q_ALWAYS_INLINE int32_t add3(int32_t a, int32_t b, int32_t c) {
+  return vsv_q_add(vsv_q_add(a, b), c);
+}
 
 int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   vsv_rc_q_diag_t z = {0, 0, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}};
@@ -32,7 +34,7 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (!gain_ok(cfg->g_load_k) || !gain_ok(cfg->g_k_v)) return CFG_ERR(VSV_RC_F_LOAD_K);
   if (!gain_ok(cfg->g_bpc_acc)) return CFG_ERR(VSV_RC_F_LOAD_C);
   if (!gain_ok(cfg->g_bpc_v)) return CFG_ERR(VSV_RC_F_BP);
-  if (!gain_pos(cfg->g_am_u) || !gain_pos(cfg->g_b3_du)) return CFG_ERR(VSV_RC_F_KM);
+  if (!gain_pos(cfg->g_am_u) || !gain_pos(cfg->g_u2_du)) return CFG_ERR(VSV_RC_F_KM);
   if (!gain_ok(cfg->g_am_w) || !gain_ok(cfg->g_uk_w)) return CFG_ERR(VSV_RC_F_BM);
   if (!gain_ok(cfg->g_am_x2) || !gain_ok(cfg->g_uk_x2)) return CFG_ERR(VSV_RC_F_COUPLING);
   if (!gain_pos(cfg->g_m_acc) || !gain_pos(cfg->g_jerk)) return CFG_ERR(VSV_RC_F_MASS);
@@ -67,7 +69,7 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
         OFF(g_fb_ev), OFF(g_jerk), OFF(g_bpc_acc), OFF(g_k_v), OFF(g_ad_ev), OFF(g_ad_edd),
         OFF(g_sl_ev), OFF(g_sl_edd), OFF(g_half_t_u1d), OFF(g_s2_z2), OFF(g_rho2_s),
         OFF(g_u22_z2), OFF(g_uk_w), OFF(g_uk_u2d), OFF(g_uk_x2), OFF(g_uk_z3), OFF(g_rho3_u),
-        OFF(g_t3_z3), OFF(g_b3_du), OFF(g_t_u2d), OFF(g_twl)};
+        OFF(g_t3_z3), OFF(g_u2_du), OFF(g_t_u2d), OFF(g_twl)};
 #undef OFF
     uint32_t i;
     for (i = 0u; i < (uint32_t)(sizeof k_gains / sizeof k_gains[0]); i++) {
@@ -95,17 +97,26 @@ static int32_t boundary(int32_t sigma, int32_t rho, int32_t rho_sigma, int use_q
   int32_t x;
   if (sigma > SIGMA_ONE) return vsv_q_neg(rho);
   if (sigma < -SIGMA_ONE) return rho;
-  x = vsv_q_shl(sigma, 31u - VSV_QF_SIGMA);
+  /* sigma * 2^3 (Q28 -> Q31), |sigma| <= 2^28: only +1 saturates (what vsv_q_shl did) */
+  x = (sigma == SIGMA_ONE) ? INT32_MAX : sigma * ((int32_t)1 << (31 - VSV_QF_SIGMA));
   if (use_q15) return vsv_q_neg(vsv_q_mul_q15(rho, vsv_q_sin_hpi_q15(x)));
   return vsv_q_neg(vsv_q_mul_fast(rho_sigma, vsv_q_sinc_hpi_q14(x), 16u));
 }
 
 /* cos(pi s / 2) = sin(pi/2 (1 - |s|)) inside the layer (Q15), 0 outside */
 static int32_t boundary_cos(int32_t sigma) {
-  int64_t c;
+  uint32_t c;
   if (sigma > SIGMA_ONE || sigma < -SIGMA_ONE) return 0;
-  c = ((int64_t)1 << 31) - (int64_t)vsv_q_abs(sigma) * ((int64_t)1 << (31 - VSV_QF_SIGMA));
-  return vsv_q_sin_hpi_q15(vsv_q_sat64(c));
+  /* 2^31 - |sigma| 2^3 in [0, 2^31] (32-bit unsigned, exact); 2^31 saturates to INT32_MAX */
+  c = 0x80000000u - (uint32_t)((sigma < 0) ? -sigma : sigma) * (1u << (31 - VSV_QF_SIGMA));
+  return vsv_q_sin_hpi_q15((c > 0x7FFFFFFFu) ? INT32_MAX : (int32_t)c);
+}
+
+/* x 2^n, saturating (n constant at every call: two compares, no 64-bit arithmetic) */
+static inline VSV_Q_ALWAYS_INLINE int32_t shl_sat(int32_t x, uint32_t n) {
+  if (x > (INT32_MAX >> n)) return INT32_MAX;
+  if (x < (INT32_MIN >> n)) return INT32_MIN;
+  return x * ((int32_t)1 << n);
 }
 
 static int32_t is_sat(int32_t x) { return (x == INT32_MAX || x == INT32_MIN) ? 1 : 0; }
@@ -115,6 +126,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   int32_t den, m0, a_model, d_meas, dhat;
   int32_t e_y, e_v, s1, u11, u1, aa, edd, cos1, t_s, a_dot;
   int32_t z2, s2, u12, u22, f2, u2_dot, z3, u_known, rho3, t3, s3, u13, u, u_sat, u2n, dhn;
+  int32_t du;
   if (cfg == NULL || st == NULL || in == NULL || u_out == NULL) return VSV_E_NULL;
   if (st->magic != VSV_RC_Q_MAGIC) return VSV_E_STATE;
 
@@ -130,8 +142,11 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* modelled rod acceleration (rigid fluid: y'' = G w') from the last applied voltage */
   a_model = 0;
   if (st->started != 0u) {
+    /* the three terms in Q9.22 (one bit coarser than a: the gains' shifts become >= 16, the
+     * two-MULS path that cannot overflow), then one saturating doubling to Q8.23 */
     a_model = vsv_q_sub(vsv_q_sub(ap(cfg->g_am_u, st->u_prev), ap(cfg->g_am_w, in->omega)),
                         ap(cfg->g_am_x2, in->force));
+    a_model = shl_sat(a_model, 1u);
     if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
   }
   d_meas = vsv_q_sub(vsv_q_sub(in->force, ap(cfg->g_m_acc, a_model)), m0);
@@ -145,7 +160,8 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* ---- loop 1: virtual force u1 [N]; x11 = m e_y, x12 = m e_v live in the gains ---- */
   e_y = vsv_q_sub(in->y, in->ref.yd);
   e_v = vsv_q_sub(in->ydot, in->ref.yd_dot);
-  s1 = vsv_q_add(ap(cfg->g_s1_ey, e_y), ap(cfg->g_s1_ev, e_v));
+  /* sigma1's two terms in Q4.27 (shifts >= 16), doubled (saturating) to Q3.28 */
+  s1 = shl_sat(vsv_q_add(ap(cfg->g_s1_ey, e_y), ap(cfg->g_s1_ev, e_v)), 1u);
   u11 = boundary(s1, cfg->rho1, ap(cfg->g_rho1_s, s1), 0);
   cos1 = boundary_cos(s1);
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
@@ -174,8 +190,10 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
 
   /* ---- loop 3: motor speed error -> voltage ---- */
   z3 = vsv_q_sub(in->omega, st->u2);
+  /* u_known's four terms in Q17.14 V (6.1e-5 V; shifts >= 16, the two-MULS path that cannot
+   * overflow), then one saturating shift to Q14.17 */
   u_known = add3(ap(cfg->g_uk_w, in->omega), ap(cfg->g_uk_u2d, u2_dot), ap(cfg->g_uk_x2, in->force));
-  u_known = vsv_q_sub(u_known, ap(cfg->g_uk_z3, z3));
+  u_known = shl_sat(vsv_q_sub(u_known, ap(cfg->g_uk_z3, z3)), 3u);
   rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
   t3 = ap(cfg->g_t3_z3, z3);
   s3 = vsv_q_mul(t3, rho3, (uint32_t)(23 + VSV_QF_VOLT_V - VSV_QF_SIGMA));
@@ -185,7 +203,11 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
 
   /* anti-windup integration of u2, disturbance estimate */
   u_sat = vsv_q_clamp(u, -cfg->u_max, cfg->u_max);
-  u2n = vsv_q_add(st->u2, ap(cfg->g_t_u2d, vsv_q_sub(u2_dot, ap(cfg->g_b3_du, vsv_q_sub(u, u_sat)))));
+  /* u2 += T u2' - T (km/Ja)(u - clip u): the anti-windup term is one gain V -> rad/s, and
+   * zero (skipped) while u is inside the limits */
+  u2n = vsv_q_add(st->u2, ap(cfg->g_t_u2d, u2_dot));
+  du = vsv_q_sub(u, u_sat);
+  if (du != 0) u2n = vsv_q_sub(u2n, ap(cfg->g_u2_du, du));
   dhn = vsv_q_add(st->dhat, ap(cfg->g_twl, vsv_q_sub(d_meas, dhat)));
   if (is_sat(u2n) || is_sat(dhn)) return VSV_E_RANGE;
   st->u2 = u2n;

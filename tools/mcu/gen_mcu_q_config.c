@@ -57,7 +57,7 @@ static const field_t k_rc[] = {
     R(FG, g_k_v),       R(FG, g_ad_ev),   R(FG, g_ad_edd),  R(FG, g_sl_ev),  R(FG, g_sl_edd),
     R(FG, g_half_t_u1d), R(FG, g_s2_z2),  R(FI, rho2),      R(FG, g_rho2_s), R(FG, g_u22_z2),
     R(FG, g_uk_w),      R(FG, g_uk_u2d),  R(FG, g_uk_x2),   R(FG, g_uk_z3),  R(FI, rho3_0),
-    R(FG, g_rho3_u),    R(FG, g_t3_z3),   R(FI, u_max),     R(FG, g_b3_du),  R(FG, g_t_u2d),
+    R(FG, g_rho3_u),    R(FG, g_t3_z3),   R(FI, u_max),     R(FG, g_u2_du),  R(FG, g_t_u2d),
     R(FG, g_twl)};
 #undef R
 static const field_t k_smc[] = {

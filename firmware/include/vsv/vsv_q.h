@@ -139,12 +139,14 @@ static inline int32_t vsv_q_shr(int32_t x, uint32_t n) {
  * Intermediate: exact 64-bit product (|a*b| <= 2^62), 1 guard bit for the rounding constant.
  * Rounding: half up, error <= 0.5 LSB of the output. Saturates: yes (e.g. Q31 (-1)*(-1)).
  */
+/* The implementation (vsv_q.c) forms the exact 64-bit product from four 16x16 MULS in 32-bit
+ * words and shifts/saturates in 32-bit words: no __aeabi_lmul / __aeabi_lasr call on the
+ * Cortex-M0+ (~45 instructions instead of ~110), bit-identical to the 64-bit formula (the
+ * precision table and the host = MCU replays check it). Same code on every target. */
+int32_t vsv_q_mul_w32(int32_t a, int32_t b, uint32_t shift);
+
 static inline int32_t vsv_q_mul(int32_t a, int32_t b, uint32_t shift) {
-  int64_t p = (int64_t)a * (int64_t)b;
-  if (shift == 0u) return vsv_q_sat64(p);
-  if (shift > 62u) shift = 62u;
-  p += (int64_t)1 << (shift - 1u);
-  return vsv_q_sat64(p >> shift);
+  return vsv_q_mul_w32(a, b, shift);
 }
 
 /** Q31 x Q31 -> Q31 rounding, saturating multiplication (vsv_q_mul(a, b, 31)); the only

@@ -72,14 +72,14 @@ typedef struct {
   vsv_q_gain_t g_load_k;      /**< k: Q31 m -> Q12 N */
   vsv_q_gain_t g_bpc_v;       /**< Bp + c: v Q27 -> Q12 N */
   /* modelled acceleration a = g0 (km u_prev - Bm w - c kq x2 / S)/Ja (merged products) */
-  vsv_q_gain_t g_am_u;        /**< g0 km/Ja: u Q17 -> a Q23 */
-  vsv_q_gain_t g_am_w;        /**< g0 Bm/Ja: w Q19 -> a Q23 */
-  vsv_q_gain_t g_am_x2;       /**< g0 c kq/(S Ja): x2 Q12 -> a Q23 */
+  vsv_q_gain_t g_am_u;        /**< g0 km/Ja: u Q17 -> Q9.22 (a = 2 x the sum, Q23) */
+  vsv_q_gain_t g_am_w;        /**< g0 Bm/Ja: w Q19 -> Q22 */
+  vsv_q_gain_t g_am_x2;       /**< g0 c kq/(S Ja): x2 Q12 -> Q22 */
   /* rigid-body terms */
   vsv_q_gain_t g_m_acc;       /**< m: Q23 -> Q12 N */
   /* loop 1 (x11 = m e_y, x12 = m e_v folded into the gains: e_y = y - yd, e_v = v - yd') */
-  vsv_q_gain_t g_s1_ey;       /**< 2 p12 m rho1/eps1: e_y Q31 -> sigma Q28 */
-  vsv_q_gain_t g_s1_ev;       /**< 2 p22 m rho1/eps1: e_v Q27 -> Q28 */
+  vsv_q_gain_t g_s1_ey;       /**< 2 p12 m rho1/eps1: e_y Q31 -> Q4.27 (sigma1 = 2 x the sum, Q28) */
+  vsv_q_gain_t g_s1_ev;       /**< 2 p22 m rho1/eps1: e_v Q27 -> Q27 */
   int32_t rho1;               /**< Q19.12 N */
   vsv_q_gain_t g_rho1_s;      /**< rho1: sigma Q28 -> rho1 sigma Q17.14 N (boundary layer) */
   vsv_q_gain_t g_fb_ey;       /**< -(k11 + 2 beta1 p12) m: e_y Q31 -> Q12 N */
@@ -99,15 +99,15 @@ typedef struct {
   vsv_q_gain_t g_rho2_s;      /**< rho2: sigma Q28 -> rho2 sigma Q17.14 N (boundary layer) */
   vsv_q_gain_t g_u22_z2;      /**< -2 beta2 p2: Q12 -> Q12 */
   /* loop 3 */
-  vsv_q_gain_t g_uk_w;        /**< Bm/km: w Q19 -> Q17 V */
-  vsv_q_gain_t g_uk_u2d;      /**< (Bm T/2 + Ja)/km: u2' Q16 -> Q17 */
-  vsv_q_gain_t g_uk_x2;       /**< c kq/(S km): x2 Q12 -> Q17 */
-  vsv_q_gain_t g_uk_z3;       /**< Ja k3/km: z3 Q19 -> Q17 */
+  vsv_q_gain_t g_uk_w;        /**< Bm/km: w Q19 -> Q17.14 V (u_known = 8 x the sum, Q17) */
+  vsv_q_gain_t g_uk_u2d;      /**< (Bm T/2 + Ja)/km: u2' Q16 -> Q14 */
+  vsv_q_gain_t g_uk_x2;       /**< c kq/(S km): x2 Q12 -> Q14 */
+  vsv_q_gain_t g_uk_z3;       /**< Ja k3/km: z3 Q19 -> Q14 */
   int32_t rho3_0;             /**< dTb/(km (1 - rhoE3)), Q14.17 V */
   vsv_q_gain_t g_rho3_u;      /**< rhoE3/(1 - rhoE3): Q17 -> Q17 */
   vsv_q_gain_t g_t3_z3;       /**< (km/Ja) 2 p3 / eps3: z3 Q19 -> t3 Q23 [1/V] */
   int32_t u_max;              /**< Q14.17 V */
-  vsv_q_gain_t g_b3_du;       /**< km/Ja: u - clip(u) Q17 -> Q16 */
+  vsv_q_gain_t g_u2_du;       /**< T km/Ja: u - clip(u) Q17 V -> u2 Q19 rad/s (anti-windup) */
   vsv_q_gain_t g_t_u2d;       /**< T: u2' Q16 -> u2 Q19 */
   vsv_q_gain_t g_twl;         /**< T wL: Q12 -> Q12 */
 } vsv_rc_q_config_t;
