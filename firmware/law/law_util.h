@@ -19,6 +19,12 @@ static inline int vsv_nonneg(float x) { return (isfinite(x) && x >= 0.0f) ? 1 : 
 static inline int vsv_in_range(float x, float lo, float hi) {
   return (isfinite(x) && x >= lo && x <= hi) ? 1 : 0;
 }
+/** 1 if a, b and c are all finite: x - x is +0 for a finite x and NaN for an infinity or a NaN,
+ *  so the sum is 0 exactly when all three are finite (IEEE-754; no -ffast-math anywhere). One
+ *  comparison instead of three. */
+static inline int vsv_finite3(float a, float b, float c) {
+  return ((a - a) + (b - b) + (c - c)) == 0.0f ? 1 : 0;
+}
 static inline float vsv_clampf(float x, float lo, float hi) {
   return (x < lo) ? lo : ((x > hi) ? hi : x);
 }

@@ -9,7 +9,10 @@
 extern "C" {
 #endif
 
-#define VSV_RC_MAGIC 0x52434c31u /* "RCL1" */
+#define VSV_RC_MAGIC 0x52434c31u         /* "RCL1": initialised by vsv_rc_init */
+#define VSV_RC_LITERAL_MAGIC 0x52434c4cu /* "RCLL": initialised by vsv_rc_literal_init (one
+                                          * comparison tells the variant apart; st->literal is
+                                          * still set for readers of the state) */
 
 /** Field-by-field validation shared by vsv_rc_init and vsv_rc_literal_init (literal = 1 skips
  *  the fields only the engineered law uses: load_est_w_rad_s, dist_bw_rad_s). */
@@ -33,22 +36,56 @@ void vsv_rc_diag_clear(vsv_rc_diag_t *d);
 #define VSV_RC_INLINE static inline
 #endif
 
-/** Odd Taylor polynomial to x^11 of sin on [-pi/2, pi/2] (argument clamped). */
-VSV_RC_INLINE float vsv_rc_sin_inl(float x) {
-  float x2;
-  const float h = 0.5f * VSV_LAW_PI;
-  if (x > h) {
-    x = h;
-  } else if (x < -h) {
-    x = -h;
-  }
-  x2 = x * x;
-  /* Taylor to x^11: truncation < 6e-8 on [-pi/2, pi/2]. */
+/** Odd Taylor polynomial to x^11 of sin, no clamp: for |x| <= pi/2 (truncation < 6e-8). The
+ *  float evaluation is exactly odd (x2 = x x is sign-free, the last factor is x). */
+VSV_RC_INLINE float vsv_rc_sin_poly(float x) {
+  const float x2 = x * x;
   return x * (1.0f + x2 * (-1.0f / 6.0f +
                            x2 * (1.0f / 120.0f +
                                  x2 * (-1.0f / 5040.0f +
                                        x2 * (1.0f / 362880.0f + x2 * (-1.0f / 39916800.0f))))));
 }
+
+/** The clamp of vsv_rc_sin_inl: x outside [-pi/2, pi/2] -> +-pi/2 (NaN passes, as there). One
+ *  comparison on the common path. */
+VSV_RC_INLINE float vsv_rc_clamp_half_pi(float x) {
+  const float h = 0.5f * VSV_LAW_PI;
+  if (fabsf(x) > h) {
+    x = (x > 0.0f) ? h : -h;
+  }
+  return x;
+}
+
+/** Odd Taylor polynomial to x^11 of sin on [-pi/2, pi/2] (argument clamped). */
+VSV_RC_INLINE float vsv_rc_sin_inl(float x) {
+  return vsv_rc_sin_poly(vsv_rc_clamp_half_pi(x));
+}
+
+/** Sign-or-sine of the boundary layer, exactly as vsv_rc_boundary: BL(mu, rho, eps) =
+ *  -rho * vsv_rc_bl_shape_exact(mu, eps, ...) bit for bit (-(rho s) == (-rho) s, and the caller
+ *  subtracts rho s: a + (-b) == a - b in IEEE-754). Inside the layer (|mu| <= eps, and NaN as in
+ *  vsv_rc_boundary) it returns sin(pi mu / 2 eps) (clamped argument) and stores the unclamped
+ *  argument in *x; outside it returns sign(mu), stores 0 in *x and clears *all_in. */
+float vsv_rc_bl_shape_exact(float mu, float eps, float *x, uint32_t *all_in);
+
+/** The same with the common case first: for |mu| <= eps_in (vsv_rc_layer_inner(eps)) the
+ *  argument provably needs no clamp, so one comparison decides; every other mu (the edge of the
+ *  layer, outside, NaN) takes the exact path. Same result, bit for bit, for every mu. */
+VSV_RC_INLINE float vsv_rc_bl_shape(float mu, float eps, float eps_in, float *x,
+                                    uint32_t *all_in) {
+  if (fabsf(mu) <= eps_in) {
+    *x = 0.5f * VSV_LAW_PI * mu / eps;
+    return vsv_rc_sin_poly(*x);
+  }
+  return vsv_rc_bl_shape_exact(mu, eps, x, all_in);
+}
+
+/** Largest m <= eps with fl(fl(pi/2 m) / eps) <= pi/2, i.e. the |mu| up to which the boundary
+ *  layer's sine argument stays in [-pi/2, pi/2] without its clamp (the argument is monotone in
+ *  |mu|, so every smaller |mu| is inside too). Found by stepping down from eps one float at a
+ *  time (at most 16 steps; rounding puts the argument at most a few ulp above pi/2); 0 if not
+ *  found (then every mu takes the exact path). */
+float vsv_rc_layer_inner(float eps);
 
 /** vsv_rc_boundary. */
 VSV_RC_INLINE float vsv_rc_boundary_inl(float mu, float rho, float eps) {

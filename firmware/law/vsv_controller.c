@@ -2,6 +2,8 @@
 #include "vsv/vsv_controller.h"
 
 #include "law_util.h"
+#include "ref_internal.h"
+#include "vel_est_internal.h"
 
 #define VSV_CTRL_MAGIC 0x43544c31u /* "CTL1" */
 
@@ -77,6 +79,14 @@ int32_t vsv_controller_init(const vsv_controller_config_t *cfg, vsv_controller_s
   }
   st->ticks = 0u;
   st->u_prev_v = 0.0f;
+  /* The RC needs the flow gain G(y) the estimator computes anyway: hand it over when both
+   * configs hold the same design model (equal values give the same G bit for bit). */
+  st->share_flow_gain =
+      (cfg->law == VSV_LAW_RC && cfg->est.mode == VSV_VEL_EST_FLOW &&
+       cfg->est.S1_m2 == cfg->rc.S1_m2 && cfg->est.S2_m2 == cfg->rc.S2_m2 &&
+       cfg->est.V0_m3 == cfg->rc.V0_m3 && cfg->est.beta_e_pa == cfg->rc.beta_e_pa &&
+       cfg->est.kq_m3_rad == cfg->rc.kq_m3_rad && cfg->est.stroke_m == cfg->rc.stroke_m)
+          ? 1u : 0u;
   st->magic = VSV_CTRL_MAGIC;
   return VSV_OK;
 }
@@ -119,8 +129,20 @@ static int32_t fault_tick(vsv_controller_state_t *st, vsv_controller_out_t *out,
   return VSV_OK;
 }
 
-static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
-                         const vsv_meas_t *meas, const float *ydot_true, vsv_controller_out_t *out) {
+#if defined(__GNUC__)
+#define VSV_CTRL_INLINE static inline __attribute__((always_inline))
+#else
+#define VSV_CTRL_INLINE static inline
+#endif
+
+/* The tick, inlined into both public steps (ydot_true is a constant NULL in
+ * vsv_controller_step). Arguments and the state are checked here, once: the controller's magic
+ * is set only by a successful vsv_controller_init, which initialised the reference and the
+ * estimator, so their per-tick bodies run without repeating their own checks. The law is
+ * called through its public step (its own checks stay). */
+VSV_CTRL_INLINE int32_t step_body(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
+                                  const vsv_meas_t *meas, const float *ydot_true,
+                                  vsv_controller_out_t *out) {
   vsv_law_in_t in;
   float vhat = 0.0f;
   float u = 0.0f;
@@ -138,11 +160,7 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
     st->ticks += 1u;
   }
   /* The reference sample goes straight into the law's input (no copy). */
-  rc = vsv_ref_step(&cfg->ref, &st->ref, &in.ref);
-  if (rc != VSV_OK) {
-    out_misuse(out);
-    return rc;
-  }
+  vsv_ref_tick(&cfg->ref, &st->ref, &in.ref);
   out->yd_m = in.ref.yd_m;
   out->yd_dot_m_s = in.ref.yd_dot_m_s;
   out->yd_ddot_m_s2 = in.ref.yd_ddot_m_s2;
@@ -167,7 +185,7 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
     return fault_tick(st, out, status);
   }
   /* 2. velocity estimate */
-  rc = vsv_vel_est_step(&cfg->est, &st->est, in.y_m, in.omega_rad_s, &vhat);
+  rc = vsv_vel_est_tick(&cfg->est, &st->est, in.y_m, in.omega_rad_s, &vhat);
   if (rc != VSV_OK) {
     out->ydot_est_m_s = 0.0f;
     return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
@@ -176,36 +194,39 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
   /* 3.-4. the law */
   in.ydot_m_s = (ydot_true != NULL) ? *ydot_true : vhat;
   out->ydot_used_m_s = in.ydot_m_s;
+  in.flow_gain_m_rad = (st->share_flow_gain != 0u) ? st->est.flow_gain_m_rad : 0.0f;
   switch (cfg->law) {
     case VSV_LAW_RC:
-      rc = vsv_rc_step(&cfg->rc, &st->rc, &in, &u);
+      rc = vsv_rc_step(&cfg->rc, &st->rc, &in, &u); /* VSV_OK implies a finite u */
       break;
     case VSV_LAW_RC_LITERAL:
-      rc = vsv_rc_literal_step(&cfg->rc_literal, &st->rc, &in, &u);
+      rc = vsv_rc_literal_step(&cfg->rc_literal, &st->rc, &in, &u); /* same */
       break;
     case VSV_LAW_SMC:
       rc = vsv_smc_step(&cfg->smc, &in, &u);
+      if (rc == VSV_OK && !vsv_finite(u)) {
+        rc = VSV_E_RANGE;
+      }
       break;
     default:
       rc = vsv_hti_step(&cfg->hti, &in, &u);
+      if (rc == VSV_OK && !vsv_finite(u)) {
+        rc = VSV_E_RANGE;
+      }
       break;
   }
-  if (rc != VSV_OK || !vsv_finite(u)) {
+  if (rc != VSV_OK) {
     return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
   }
-  /* 5. saturation */
+  /* 5. saturation (u is finite: one comparison when not clipped) */
   out->u_unsat_v = u;
-  if (u > cfg->u_max_v) {
-    u = cfg->u_max_v;
-    status = VSV_STATUS_SATURATED;
-  } else if (u < -cfg->u_max_v) {
-    u = -cfg->u_max_v;
+  if (fabsf(u) > cfg->u_max_v) {
+    u = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
     status = VSV_STATUS_SATURATED;
   }
   if (cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) {
-    const vsv_rc_config_t *rcc = (cfg->law == VSV_LAW_RC) ? &cfg->rc : &cfg->rc_literal;
-    if (fabsf(st->rc.diag.mu[0]) <= rcc->eps1 && fabsf(st->rc.diag.mu[1]) <= rcc->eps2 &&
-        fabsf(st->rc.diag.mu[2]) <= rcc->eps3) {
+    /* every |mu_i| <= eps_i: the law's own flag (it tests exactly that) */
+    if (st->rc.in_layer != 0u) {
       status |= VSV_STATUS_BOUNDARY_LAYER;
     }
     if (cfg->law == VSV_LAW_RC) {
@@ -220,13 +241,13 @@ static int32_t step_impl(const vsv_controller_config_t *cfg, vsv_controller_stat
 
 int32_t vsv_controller_step(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
                             const vsv_meas_t *meas, vsv_controller_out_t *out) {
-  return step_impl(cfg, st, meas, NULL, out);
+  return step_body(cfg, st, meas, NULL, out);
 }
 
 int32_t vsv_controller_step_ideal_velocity(const vsv_controller_config_t *cfg,
                                            vsv_controller_state_t *st, const vsv_meas_t *meas,
                                            float ydot_true_m_s, vsv_controller_out_t *out) {
-  return step_impl(cfg, st, meas, &ydot_true_m_s, out);
+  return step_body(cfg, st, meas, &ydot_true_m_s, out);
 }
 
 const char *vsv_controller_law_name(vsv_law_kind_t law) {

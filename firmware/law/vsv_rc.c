@@ -9,6 +9,8 @@
  */
 #include "vsv/vsv_rc.h"
 
+#include <float.h>
+
 #include "law_util.h"
 #include "rc_internal.h"
 
@@ -28,6 +30,10 @@ void vsv_rc_derive(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   d->nrho1_slope = -d->rho1_n * (0.5f * VSV_LAW_PI / cfg->eps1);
   d->bp_cl_ns_m = cfg->Bp_ns_m + cfg->load_c_ns_m;
   d->half_tick_s = 0.5f * cfg->tick_s;
+  d->two_p2 = 2.0f * st->p2;
+  d->eps1_in = vsv_rc_layer_inner(cfg->eps1);
+  d->eps2_in = vsv_rc_layer_inner(cfg->eps2);
+  d->eps3_in = vsv_rc_layer_inner(cfg->eps3);
   d->b3 = cfg->km_nm_v / cfg->Ja_kgm2;
   d->phi3_gain = d->b3 * 2.0f * st->p3;
   d->dtb_km_v = cfg->dTb_max_nm / cfg->km_nm_v;
@@ -64,24 +70,29 @@ int32_t vsv_rc_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   st->dhat_n = 0.0f;
   st->u_prev_v = 0.0f;
   st->started = 0u;
+  st->in_layer = 0u;
   vsv_rc_diag_clear(&st->diag);
   st->magic = VSV_RC_MAGIC;
   return VSV_OK;
 }
 
 /* The tick. Every expression is the one of docs/control-law.md §5, with its config-only parts
- * taken from st->d (same operations, same order: bit-identical to computing them here). */
+ * taken from st->d (same operations, same order: bit-identical to computing them here). The
+ * robust terms are subtracted as rho s (BL = -rho s, vsv_rc_bl_shape) and the beta terms as
+ * beta Phi: x + (-y) == x - y and (-a) b == -(a b) exactly, so this is bit-identical to adding
+ * u11 = -rho1 s, u21 = -beta1 Phi1 and saves the negations. */
 int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_law_in_t *in,
                     float *u_v) {
   const vsv_rc_derived_t *d;
   float m, y, v, x2, w, g, ff, c_x2, wdot_model, a_model, d_meas, dhat;
-  float x11, x12, phi1, rho1, mu1, u11, slope1, u21, u1, edd, phi1_dot, u1_dot, a_dot;
-  float z2, phi2, rho2, mu2, u12, u22, f2, u2_dot, z3, phi3, rho3, mu3, u13;
-  float u_known, u, u_sat;
+  float x11, x12, phi1, rho1, mu1, s1, xl1, slope1, u1, edd, phi1_dot, u1_dot, a_dot;
+  float z2, phi2, rho2, mu2, s2, xl2, f2, u2_dot, z3, phi3, rho3, mu3, s3, xl3;
+  float u_known, u, au, u_sat;
+  uint32_t all_in = 1u; /* every |mu_i| <= eps_i (cleared by an outside branch) */
   if (cfg == NULL || st == NULL || in == NULL || u_v == NULL) {
     return VSV_E_NULL;
   }
-  if (st->magic != VSV_RC_MAGIC || st->literal != 0u) {
+  if (st->magic != VSV_RC_MAGIC) {
     return VSV_E_STATE;
   }
   d = &st->d;
@@ -90,7 +101,11 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   v = in->ydot_m_s;
   x2 = in->force_n;
   w = in->omega_rad_s;
-  g = vsv_rc_flow_gain_inl(cfg, d, y);
+  /* G(y): the caller's (vsv_controller: the estimator's, same model, same bits) or our own. */
+  g = in->flow_gain_m_rad;
+  if (!(g > 0.0f)) {
+    g = vsv_rc_flow_gain_inl(cfg, d, y);
+  }
   ff = cfg->load_f0_n + cfg->load_k_n_m * (y - cfg->load_y0_m) + cfg->load_c_ns_m * v;
 
   /* Modelled rod acceleration from the motor model and the last applied voltage (rigid
@@ -105,6 +120,8 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
     st->u2_rad_s = w;
     st->dhat_n = d_meas;
     st->started = 1u;
+    st->diag.rho[0] = d->rho1_n; /* config-only: written once, not every tick */
+    st->diag.rho[1] = d->rho2_n;
   }
   dhat = st->dhat_n;
 
@@ -114,22 +131,24 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   phi1 = 2.0f * (st->p12 * x11 + st->p22 * x12);
   rho1 = d->rho1_n;
   mu1 = phi1 * rho1;
-  /* Boundary layer u11 = BL(mu1) and its slope BL'(mu1) (0 outside the layer). */
-  if (mu1 > cfg->eps1) {
-    u11 = -rho1;
-    slope1 = 0.0f;
-  } else if (mu1 < -cfg->eps1) {
-    u11 = rho1;
-    slope1 = 0.0f;
+  /* Boundary layer u11 = -rho1 s1 and its slope BL'(mu1) (0 outside the layer). cos(x) =
+   * sin(pi/2 - |x|) on [-pi/2, pi/2], with no clamp: inside the layer |x| <= pi/2 (1 + 2^-23)^2,
+   * so pi/2 - |x| lies in [-2 ulp, pi/2], where vsv_rc_sin_inl's clamp never acts. */
+  if (fabsf(mu1) <= d->eps1_in) { /* common case: no clamp needed (vsv_rc_layer_inner) */
+    xl1 = 0.5f * VSV_LAW_PI * mu1 / cfg->eps1;
+    s1 = vsv_rc_sin_poly(xl1);
+    slope1 = d->nrho1_slope * vsv_rc_sin_poly(0.5f * VSV_LAW_PI - fabsf(xl1));
+  } else if (!(fabsf(mu1) > cfg->eps1)) { /* edge of the layer (or NaN): clamped argument */
+    xl1 = 0.5f * VSV_LAW_PI * mu1 / cfg->eps1;
+    s1 = vsv_rc_sin_inl(xl1);
+    slope1 = d->nrho1_slope * vsv_rc_sin_poly(0.5f * VSV_LAW_PI - fabsf(xl1));
   } else {
-    const float x = 0.5f * VSV_LAW_PI * mu1 / cfg->eps1;
-    u11 = -rho1 * vsv_rc_sin_inl(x);
-    /* cos(x) = sin(pi/2 - |x|) on [-pi/2, pi/2] */
-    slope1 = d->nrho1_slope * vsv_rc_sin_inl(0.5f * VSV_LAW_PI - fabsf(x));
+    s1 = (mu1 > 0.0f) ? 1.0f : -1.0f;
+    slope1 = 0.0f;
+    all_in = 0u;
   }
-  u21 = -cfg->beta1 * phi1;
-  u1 = m * in->ref.yd_ddot_m_s2 + cfg->Bp_ns_m * v + ff + dhat - cfg->k11 * x11 - cfg->k12 * x12 +
-       u11 + u21;
+  u1 = m * in->ref.yd_ddot_m_s2 + cfg->Bp_ns_m * v + ff + dhat - cfg->k11 * x11 - cfg->k12 * x12 -
+       rho1 * s1 - cfg->beta1 * phi1;
 
   /* Analytic u1' (known part), split as u1 = M + A with M = Bp y' + Ff + dhat (the forces the
    * rod's motion must overcome, reacted by the stiff oil column) and A = m a* (the inertial
@@ -143,15 +162,15 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
 
   /* ---- loop 2: force error -> rod-force target F2, realised by the virtual speed ---- */
   z2 = x2 - u1;
-  phi2 = 2.0f * st->p2 * z2; /* B2 = 1 on the slow manifold (input: the force m G u2') */
+  phi2 = d->two_p2 * z2; /* 2 P2 z2; B2 = 1 on the slow manifold (input: the force m G u2') */
   rho2 = d->rho2_n;
   mu2 = phi2 * rho2;
-  u12 = vsv_rc_boundary_inl(mu2, rho2, cfg->eps2);
-  u22 = -cfg->beta2 * phi2;
+  s2 = vsv_rc_bl_shape(mu2, cfg->eps2, d->eps2_in, &xl2, &all_in); /* u12 = -rho2 s2 */
   /* The voltage held over [t_k, t_k+1) sets a constant u2' over the tick: take the inertial
    * part of the virtual force at mid-tick (midpoint rule) so the integrated feedforward has no
    * O(T) lead or lag. F2 = u1(mid) - M(mid) + u12 + u22 = A + (T/2) A' + u12 + u22. */
-  f2 = (u1 - (cfg->Bp_ns_m * v + ff + dhat)) + d->half_tick_s * a_dot + u12 + u22;
+  f2 = (u1 - (cfg->Bp_ns_m * v + ff + dhat)) + d->half_tick_s * a_dot - rho2 * s2 -
+       cfg->beta2 * phi2;
   u2_dot = f2 / (m * g);
 
   /* ---- loop 3: motor speed error -> voltage ---- */
@@ -161,17 +180,24 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   phi3 = d->phi3_gain * z3;
   rho3 = (d->dtb_km_v + st->rhoE3 * fabsf(u_known)) / d->one_m_rhoE3;
   mu3 = phi3 * rho3;
-  u13 = vsv_rc_boundary_inl(mu3, rho3, cfg->eps3);
-  u = u_known + u13;
+  s3 = vsv_rc_bl_shape(mu3, cfg->eps3, d->eps3_in, &xl3, &all_in); /* u13 = -rho3 s3 */
+  u = u_known - rho3 * s3;
 
-  if (!vsv_finite(u)) {
-    return VSV_E_RANGE;
+  /* Anti-windup: integrate u2 with the rate the clipped voltage can deliver. u_sat =
+   * vsv_clampf(u, -u_max, u_max); a non-finite u (NaN fails every comparison, an infinity
+   * exceeds u_max) is refused on the same, rarely taken, branch: one comparison per tick. */
+  au = fabsf(u);
+  u_sat = u;
+  if (!(au <= cfg->u_max_v)) {
+    if (!(au <= FLT_MAX)) { /* = !isfinite(u) */
+      return VSV_E_RANGE;
+    }
+    u_sat = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
   }
-  /* Anti-windup: integrate u2 with the rate the clipped voltage can deliver. */
-  u_sat = vsv_clampf(u, -cfg->u_max_v, cfg->u_max_v);
   st->u2_rad_s += cfg->tick_s * (u2_dot - d->b3 * (u - u_sat));
   st->dhat_n += d->tick_wl * (d_meas - dhat);
   st->u_prev_v = u_sat;
+  st->in_layer = all_in;
 
   st->diag.u1_n = u1;
   st->diag.u1_dot_n_s = u1_dot;
@@ -181,8 +207,6 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   st->diag.mu[0] = mu1;
   st->diag.mu[1] = mu2;
   st->diag.mu[2] = mu3;
-  st->diag.rho[0] = rho1;
-  st->diag.rho[1] = rho2;
   st->diag.rho[2] = rho3;
   *u_v = u;
   return VSV_OK;

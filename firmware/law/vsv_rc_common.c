@@ -1,12 +1,39 @@
 /* Shared RC pieces: config check, Lyapunov weights, boundary layer, polynomial sine. */
 #include "vsv/vsv_rc.h"
 
+#include <string.h>
+
 #include "law_util.h"
 #include "rc_internal.h"
 
 float vsv_rc_sin_half_pi(float x) { return vsv_rc_sin_inl(x); }
 
 float vsv_rc_boundary(float mu, float rho, float eps) { return vsv_rc_boundary_inl(mu, rho, eps); }
+
+float vsv_rc_bl_shape_exact(float mu, float eps, float *x, uint32_t *all_in) {
+  if (!(fabsf(mu) > eps)) { /* = !(mu > eps) && !(mu < -eps): inside (and NaN) */
+    *x = 0.5f * VSV_LAW_PI * mu / eps;
+    return vsv_rc_sin_inl(*x);
+  }
+  *x = 0.0f;
+  *all_in = 0u;
+  return (mu > 0.0f) ? 1.0f : -1.0f;
+}
+
+float vsv_rc_layer_inner(float eps) {
+  const float h = 0.5f * VSV_LAW_PI;
+  float m = eps;
+  uint32_t i, bits;
+  for (i = 0u; i < 16u; ++i) {
+    if (0.5f * VSV_LAW_PI * m / eps <= h) { /* the step's expression, evaluated the same way */
+      return m;
+    }
+    memcpy(&bits, &m, sizeof bits); /* m > 0: the next float down */
+    bits -= 1u;
+    memcpy(&m, &bits, sizeof m);
+  }
+  return 0.0f;
+}
 
 void vsv_rc_lyap2(float k11, float k12, float q11, float q12, float *p11, float *p12,
                   float *p22) {

@@ -24,8 +24,9 @@ int32_t vsv_rc_literal_init(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   st->dhat_n = 0.0f;
   st->u_prev_v = 0.0f;
   st->started = 0u;
+  st->in_layer = 0u;
   vsv_rc_diag_clear(&st->diag);
-  st->magic = VSV_RC_MAGIC;
+  st->magic = VSV_RC_LITERAL_MAGIC;
   return VSV_OK;
 }
 
@@ -36,7 +37,7 @@ int32_t vsv_rc_literal_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st,
   if (cfg == NULL || st == NULL || in == NULL || u_v == NULL) {
     return VSV_E_NULL;
   }
-  if (st->magic != VSV_RC_MAGIC || st->literal != 1u) {
+  if (st->magic != VSV_RC_LITERAL_MAGIC) {
     return VSV_E_STATE;
   }
   m = cfg->mass_kg;
@@ -90,6 +91,8 @@ int32_t vsv_rc_literal_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st,
   st->diag.rho[0] = rho1;
   st->diag.rho[1] = rho2;
   st->diag.rho[2] = rho3;
+  st->in_layer = (fabsf(mu1) <= cfg->eps1 && fabsf(mu2) <= cfg->eps2 && fabsf(mu3) <= cfg->eps3)
+                     ? 1u : 0u;
   *u_v = u;
   return VSV_OK;
 }

@@ -4,8 +4,7 @@
 #include <math.h>
 
 #include "law_util.h"
-
-#define VSV_REF_MAGIC 0x52454631u /* "REF1" */
+#include "ref_internal.h"
 
 int32_t vsv_ref_init(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, float y0_m) {
   uint32_t i;
@@ -46,39 +45,6 @@ int32_t vsv_ref_init(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, float y0_
   return VSV_OK;
 }
 
-/* Inlined into vsv_ref_step (the per-tick path: no call chain step -> peek -> eval). */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void ref_eval(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
-                            vsv_ref_sample_t *out) {
-  const float *c = st->c;
-  float tau;
-  float p, d1, d2, d3, inv_t;
-  if (st->n == 0u || st->k >= st->n) {
-    out->yd_m = st->target_m;
-    out->yd_dot_m_s = 0.0f;
-    out->yd_ddot_m_s2 = 0.0f;
-    out->yd_dddot_m_s3 = 0.0f;
-    return;
-  }
-  tau = ((float)st->k * cfg->tick_s) / st->dur_s;
-  /* Horner for p and its tau-derivatives. */
-  p = ((((((c[7] * tau + c[6]) * tau + c[5]) * tau + c[4]) * tau + c[3]) * tau + c[2]) * tau +
-       c[1]) * tau + c[0];
-  d1 = (((((7.0f * c[7] * tau + 6.0f * c[6]) * tau + 5.0f * c[5]) * tau + 4.0f * c[4]) * tau +
-         3.0f * c[3]) * tau + 2.0f * c[2]) * tau + c[1];
-  d2 = ((((42.0f * c[7] * tau + 30.0f * c[6]) * tau + 20.0f * c[5]) * tau + 12.0f * c[4]) * tau +
-        6.0f * c[3]) * tau + 2.0f * c[2];
-  d3 = (((210.0f * c[7] * tau + 120.0f * c[6]) * tau + 60.0f * c[5]) * tau + 24.0f * c[4]) * tau +
-       6.0f * c[3];
-  inv_t = 1.0f / st->dur_s;
-  out->yd_m = p;
-  out->yd_dot_m_s = d1 * inv_t;
-  out->yd_ddot_m_s2 = d2 * inv_t * inv_t;
-  out->yd_dddot_m_s3 = d3 * inv_t * inv_t * inv_t;
-}
-
 int32_t vsv_ref_peek(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
                      vsv_ref_sample_t *out) {
   if (cfg == NULL || st == NULL || out == NULL) {
@@ -87,7 +53,7 @@ int32_t vsv_ref_peek(const vsv_ref_config_t *cfg, const vsv_ref_state_t *st,
   if (st->magic != VSV_REF_MAGIC) {
     return VSV_E_STATE;
   }
-  ref_eval(cfg, st, out);
+  vsv_ref_eval_inl(cfg, st, out);
   return VSV_OK;
 }
 
@@ -98,10 +64,7 @@ int32_t vsv_ref_step(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, vsv_ref_s
   if (st->magic != VSV_REF_MAGIC) {
     return VSV_E_STATE;
   }
-  ref_eval(cfg, st, out);
-  if (st->k < st->n) {
-    st->k += 1u;
-  }
+  vsv_ref_tick(cfg, st, out);
   return VSV_OK;
 }
 
@@ -118,7 +81,7 @@ int32_t vsv_ref_set_demand(const vsv_ref_config_t *cfg, vsv_ref_state_t *st, flo
   if (!vsv_in_range(demand_m, cfg->y_min_m, cfg->y_max_m)) {
     return VSV_E_RANGE;
   }
-  ref_eval(cfg, st, &s);
+  vsv_ref_eval_inl(cfg, st, &s);
   dist = fabsf(demand_m - s.yd_m);
   dur = cfg->rise_time_s;
   t_v = VSV_REF_SEPTIC_PEAK_VEL * dist / cfg->v_max_m_s;

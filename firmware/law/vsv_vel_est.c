@@ -2,8 +2,7 @@
 #include "vsv/vsv_vel_est.h"
 
 #include "law_util.h"
-
-#define VSV_VEL_MAGIC 0x56454c31u /* "VEL1" */
+#include "vel_est_internal.h"
 
 int32_t vsv_vel_est_init(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st, float y0_m) {
   if (cfg == NULL || st == NULL) {
@@ -47,6 +46,11 @@ int32_t vsv_vel_est_init(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *s
   st->yhat_off_m = 0.0f;
   st->bhat_m_s = 0.0f;
   st->vhat_m_s = 0.0f;
+  st->flow_gain_m_rad = 0.0f;
+  st->v0_s1_m = cfg->V0_m3 / cfg->S1_m2;
+  st->v0_s2_m = cfg->V0_m3 / cfg->S2_m2;
+  st->l1_rad_s = 2.0f * cfg->zeta * cfg->w0_rad_s;
+  st->tick_l2_rad_s = cfg->tick_s * (cfg->w0_rad_s * cfg->w0_rad_s);
   st->magic = VSV_VEL_MAGIC;
   return VSV_OK;
 }
@@ -60,29 +64,11 @@ float vsv_vel_est_flow_gain(const vsv_vel_est_config_t *cfg, float y_m) {
 
 int32_t vsv_vel_est_step(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st, float y_m,
                          float omega_rad_s, float *vhat_m_s) {
-  float v_flow, err, l1, l2, vhat, off_n, bn;
   if (cfg == NULL || st == NULL || vhat_m_s == NULL) {
     return VSV_E_NULL;
   }
   if (st->magic != VSV_VEL_MAGIC) {
     return VSV_E_STATE;
   }
-  v_flow = (cfg->mode == VSV_VEL_EST_FLOW) ? vsv_vel_est_flow_gain(cfg, y_m) * omega_rad_s : 0.0f;
-  l1 = 2.0f * cfg->zeta * cfg->w0_rad_s;
-  l2 = cfg->w0_rad_s * cfg->w0_rad_s;
-  /* err = y - yhat with yhat = y_ref + off: (y - y_ref) is an exact small difference. */
-  err = (y_m - st->y_ref_m) - st->yhat_off_m;
-  vhat = v_flow + st->bhat_m_s;
-  /* yhat+ = yhat + T (vhat + l1 err), stored relative to the new reference y: */
-  off_n = -err + cfg->tick_s * (vhat + l1 * err);
-  bn = st->bhat_m_s + cfg->tick_s * l2 * err;
-  if (!vsv_finite(vhat) || !vsv_finite(off_n) || !vsv_finite(bn)) {
-    return VSV_E_RANGE;
-  }
-  st->y_ref_m = y_m;
-  st->yhat_off_m = off_n;
-  st->bhat_m_s = bn;
-  st->vhat_m_s = vhat;
-  *vhat_m_s = vhat;
-  return VSV_OK;
+  return vsv_vel_est_tick(cfg, st, y_m, omega_rad_s, vhat_m_s);
 }

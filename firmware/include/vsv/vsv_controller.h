@@ -85,6 +85,7 @@ typedef struct {
   vsv_rc_state_t rc;
   uint32_t ticks;            /**< steps since init (saturates at UINT32_MAX) */
   float u_prev_v;            /**< output of the previous step [V] */
+  uint32_t share_flow_gain;  /**< 1: the RC takes G(y) from the estimator (same design model) */
   uint32_t magic;
 } vsv_controller_state_t;
 

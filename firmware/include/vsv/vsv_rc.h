@@ -37,8 +37,10 @@
  * Ownership / threads: caller-owned config (const) and state; not thread-safe on one state.
  * Complexity: O(1), a fixed number of float operations, no loops, no heap, no recursion.
  * Cost: every config-only product and quotient is computed once by vsv_rc_init (vsv_rc_derived_t)
- * and the boundary layer, its slope and G(y) are inlined; docs/mcu.md gives the instructions per
- * tick on a Cortex-M4F. The config must not change between vsv_rc_init and vsv_rc_step.
+ * and the boundary layer, its slope and G(y) are inlined; G(y) is taken from
+ * vsv_law_in_t.flow_gain_m_rad when the caller has it (vsv_controller: the estimator's);
+ * docs/mcu.md gives the instructions per tick on a Cortex-M4F. The config must not change
+ * between vsv_rc_init and vsv_rc_step.
  */
 #ifndef VSV_RC_H
 #define VSV_RC_H
@@ -124,7 +126,8 @@ typedef struct {
   float z2_n;        /**< x2 - u1 [N] */
   float z3_rad_s;    /**< x3 - u2 [rad/s] */
   float mu[3];       /**< mu_1..3 of eq. 40 */
-  float rho[3];      /**< rho_1..3 */
+  float rho[3];      /**< rho_1..3 (RC: rho_1, rho_2 are config-only and written by the first
+                          step only; literal: every step) */
 } vsv_rc_diag_t;
 
 /** Constants derived from the config once by vsv_rc_init (engineered RC only), so a tick does
@@ -147,6 +150,11 @@ typedef struct {
   float dtb_km_v;       /**< dTb / km */
   float one_m_rhoE3;    /**< 1 - rho_E3 */
   float tick_wl;        /**< T wL */
+  float two_p2;         /**< 2 P2 (exact) */
+  float eps1_in;        /**< |mu1| up to which the layer's sine argument needs no clamp (<= eps1;
+                             the step then makes one comparison instead of three) */
+  float eps2_in;        /**< the same for mu2 */
+  float eps3_in;        /**< the same for mu3 */
 } vsv_rc_derived_t;
 
 typedef struct {
@@ -159,6 +167,8 @@ typedef struct {
   uint32_t started;     /**< RC: 0 until the first step initialised u2 and dhat */
   uint32_t literal;     /**< 1: initialised by vsv_rc_literal_init */
   vsv_rc_diag_t diag;   /**< diagnostics of the last step */
+  uint32_t in_layer;    /**< 1 if the last step had every |mu_i| <= eps_i (the boundary-layer
+                             status bit of vsv_controller), else 0 */
   vsv_rc_derived_t d;   /**< RC: config-derived constants (vsv_rc_init); the config passed to
                              vsv_rc_step must be the one given to vsv_rc_init */
   uint32_t magic;

@@ -97,6 +97,10 @@ typedef struct {
   float force_n;       /**< measured S1 P1 - S2 P2 [N] */
   float omega_rad_s;   /**< measured motor speed [rad/s] */
   vsv_ref_sample_t ref; /**< reference sample of this tick */
+  float flow_gain_m_rad; /**< RC only: the rigid-fluid flow gain G(y_m) [m/rad] of the RC's own
+                              design model if the caller has computed it (vsv_controller passes
+                              the estimator's when both configs hold the same model), else 0
+                              (or any value <= 0): the RC then computes it. Other laws ignore it. */
 } vsv_law_in_t;
 
 #ifdef __cplusplus

@@ -27,8 +27,10 @@
  * observer position is stored relative to the last measurement (see the state), so the
  * innovation y - yhat keeps full float precision anywhere on the stroke.
  *
- * Ownership / threads: caller-owned config and state; not thread-safe on one state.
- * Complexity O(1): one division, no loops.
+ * Ownership / threads: caller-owned config and state; not thread-safe on one state. The config
+ * must not change between vsv_vel_est_init and vsv_vel_est_step (init caches V0/S1, V0/S2, l1,
+ * T l2 in the state).
+ * Complexity O(1): three divisions (G), no loops.
  */
 #ifndef VSV_VEL_EST_H
 #define VSV_VEL_EST_H
@@ -69,6 +71,14 @@ typedef struct {
                           coarser than a tick's observer increment at rest (v T ~ 1e-9 m). */
   float bhat_m_s;    /**< flow-bias estimate (FLOW) or velocity (DIFF) [m/s] */
   float vhat_m_s;    /**< last velocity estimate [m/s] */
+  float flow_gain_m_rad; /**< G(y) of the last step [m/rad] (FLOW; 0 in DIFF mode). vsv_controller
+                              hands it to the RC, which needs the same G(y) (docs/mcu.md) */
+  /* Config-derived constants (vsv_vel_est_init), so a tick does no config-only arithmetic; each
+   * is the operation the step applied to the config, so caching changes no bit. */
+  float v0_s1_m;     /**< V0 / S1 */
+  float v0_s2_m;     /**< V0 / S2 */
+  float l1_rad_s;    /**< l1 = 2 zeta w0 */
+  float tick_l2_rad_s; /**< tick_s l2 = tick_s w0^2 */
   uint32_t magic;
 } vsv_vel_est_state_t;
 
