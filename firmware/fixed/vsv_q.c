@@ -216,19 +216,18 @@ uint32_t vsv_q_isqrt64(uint64_t x) {
 #define VSV_Q_SIN15_C2_Q15 ((int32_t)2603)
 #define VSV_Q_SIN15_C3_Q15 ((int32_t)-142)
 
+/* The header's inline _x15 forms carry these coefficients as literals: keep them equal. */
+typedef char vsv_q_sin15_coef_check[(VSV_Q_SIN15_C0_Q14 == 25736 && VSV_Q_SIN15_C1_Q15 == -21165 &&
+                                     VSV_Q_SIN15_C2_Q15 == 2603 && VSV_Q_SIN15_C3_Q15 == -142)
+                                        ? 1
+                                        : -1];
+
 int32_t vsv_q_sinc_hpi_q14(int32_t x_q31) {
-  int32_t ax = vsv_q_abs(x_q31) >> 16; /* Q15, 0..32767 */
-  int32_t x2 = (ax * ax + (1 << 14)) >> 15;
-  int32_t p = VSV_Q_SIN15_C3_Q15;
-  p = VSV_Q_SIN15_C2_Q15 + ((p * x2 + (1 << 14)) >> 15);
-  p = VSV_Q_SIN15_C1_Q15 + ((p * x2 + (1 << 14)) >> 15);
-  return VSV_Q_SIN15_C0_Q14 + ((p * x2 + (1 << 15)) >> 16); /* Q14, in [1, pi/2] */
+  return vsv_q_sinc_hpi_q14_x15(vsv_q_abs(x_q31) >> 16); /* Q15, 0..32767 */
 }
 
 int32_t vsv_q_sin_hpi_q15(int32_t x_q31) {
-  int32_t ax = vsv_q_abs(x_q31) >> 16; /* Q15, 0..32767 */
-  int32_t r = (ax * vsv_q_sinc_hpi_q14(x_q31) + (1 << 13)) >> 14; /* Q15 */
-  if (r > 32767) r = 32767;
+  const int32_t r = vsv_q_sin_hpi_q15_x15(vsv_q_abs(x_q31) >> 16);
   return (x_q31 < 0) ? -r : r;
 }
 

@@ -93,23 +93,34 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
  * rho sigma = (rho sigma) P(sigma^2) with P = sin(pi/2 s)/s in Q14; for a signal rho
  * (loop 3) pass rho_sigma = 0 and use_q15 = 1: rho sin15(sigma) (absolute error ~3e-5 rho,
  * which goes straight to the voltage there, nothing amplifies it). */
-static int32_t boundary(int32_t sigma, int32_t rho, int32_t rho_sigma, int use_q15) {
-  int32_t x;
+/* |sigma| in Q15 (0..32767) for |sigma| <= 1 (Q28): |sigma 2^3| >> 16, the top 16 bits the
+ * Q31 sines use (sigma = +-1 gives 32767, as the saturated Q31 argument did) */
+static inline VSV_Q_ALWAYS_INLINE int32_t sigma_x15(int32_t sigma) {
+  const int32_t ax = ((sigma < 0) ? -sigma : sigma) >> (VSV_QF_SIGMA - 15);
+  return (ax > 32767) ? 32767 : ax;
+}
+
+static inline VSV_Q_ALWAYS_INLINE int32_t boundary(int32_t sigma, int32_t rho, int32_t rho_sigma,
+                                                   int use_q15) {
+  int32_t ax, w;
   if (sigma > SIGMA_ONE) return vsv_q_neg(rho);
   if (sigma < -SIGMA_ONE) return rho;
-  /* sigma * 2^3 (Q28 -> Q31), |sigma| <= 2^28: only +1 saturates (what vsv_q_shl did) */
-  x = (sigma == SIGMA_ONE) ? INT32_MAX : sigma * ((int32_t)1 << (31 - VSV_QF_SIGMA));
-  if (use_q15) return vsv_q_neg(vsv_q_mul_q15(rho, vsv_q_sin_hpi_q15(x)));
-  return vsv_q_neg(vsv_q_mul_fast(rho_sigma, vsv_q_sinc_hpi_q14(x), 16u));
+  ax = sigma_x15(sigma);
+  if (use_q15) {
+    w = vsv_q_sin_hpi_q15_x15(ax);
+    return vsv_q_neg(vsv_q_mul_q15(rho, (sigma < 0) ? -w : w));
+  }
+  return vsv_q_neg(vsv_q_mul_fast(rho_sigma, vsv_q_sinc_hpi_q14_x15(ax), 16u));
 }
 
 /* cos(pi s / 2) = sin(pi/2 (1 - |s|)) inside the layer (Q15), 0 outside */
-static int32_t boundary_cos(int32_t sigma) {
-  uint32_t c;
+static inline VSV_Q_ALWAYS_INLINE int32_t boundary_cos(int32_t sigma) {
+  int32_t a;
   if (sigma > SIGMA_ONE || sigma < -SIGMA_ONE) return 0;
-  /* 2^31 - |sigma| 2^3 in [0, 2^31] (32-bit unsigned, exact); 2^31 saturates to INT32_MAX */
-  c = 0x80000000u - (uint32_t)((sigma < 0) ? -sigma : sigma) * (1u << (31 - VSV_QF_SIGMA));
-  return vsv_q_sin_hpi_q15((c > 0x7FFFFFFFu) ? INT32_MAX : (int32_t)c);
+  /* sin(pi/2 (1 - |sigma|)): the Q31 argument 2^31 - 8 |sigma| (saturated to INT32_MAX at
+   * sigma = 0) has the top 16 bits (2^28 - |sigma|) >> 13, capped at 32767 */
+  a = (SIGMA_ONE - ((sigma < 0) ? -sigma : sigma)) >> (VSV_QF_SIGMA - 15);
+  return vsv_q_sin_hpi_q15_x15((a > 32767) ? 32767 : a);
 }
 
 /* x 2^n, saturating (n constant at every call: two compares, no 64-bit arithmetic) */

@@ -38,6 +38,13 @@
 extern "C" {
 #endif
 
+/* forced inlining of the per-tick primitives (GCC/Clang; -Os would otherwise call them) */
+#if defined(__GNUC__)
+#define VSV_Q_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define VSV_Q_ALWAYS_INLINE
+#endif
+
 #define VSV_Q_MAX INT32_MAX
 #define VSV_Q_MIN INT32_MIN
 
@@ -59,8 +66,27 @@ static inline int32_t vsv_q_sat64(int64_t x) {
  *  With GCC/Clang (>= 5) the overflow comes from __builtin_add_overflow instead: the same
  *  results (the precision table and the bit-exact replays check it), but the compiler uses the
  *  add's own V flag (adds + bvs on Cortex-M0+: small enough that -Os inlines it). */
-static inline int32_t vsv_q_add(int32_t a, int32_t b) {
-#if defined(__GNUC__) && (__GNUC__ >= 5)
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_add(int32_t a, int32_t b) {
+#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
+  /* Armv6-M (Cortex-M0/M0+): GCC has no add-with-overflow pattern for Thumb-1 and tests the
+   * signs (5 instructions); the add's own V flag is 2 (adds + bvc). On overflow the wrapped
+   * sum has the opposite sign of a: saturate to 2^31 + (r >> 31) = INT32_MIN (a < 0) or
+   * INT32_MAX (a > 0). Same results as the portable code (host = MCU replays check it). */
+  int32_t r, t;
+  __asm__(".syntax unified\n\t"
+          "adds %0, %2, %3\n\t"
+          "bvc 1f\n\t"
+          "asrs %1, %0, #31\n\t"
+          "movs %0, #1\n\t"
+          "lsls %0, %0, #31\n\t"
+          "adds %0, %0, %1\n"
+          "1:\n\t"
+          ".syntax divided" /* GCC wraps Thumb-1 inline asm in divided syntax */
+          : "=&l"(r), "=&l"(t)
+          : "l"(a), "l"(b)
+          : "cc");
+  return r;
+#elif defined(__GNUC__) && (__GNUC__ >= 5)
   /* GCC/Clang: the overflow flag of the add itself (Cortex-M0+: adds + bvs, inlined) */
   int32_t r;
   if (__builtin_add_overflow(a, b, &r)) return (a < 0) ? INT32_MIN : INT32_MAX;
@@ -74,8 +100,24 @@ static inline int32_t vsv_q_add(int32_t a, int32_t b) {
 
 /** Saturating subtraction a - b. Formats: a, b and the result share one Q-format.
  *  Exact when no saturation. Saturates: yes. 32-bit only, as vsv_q_add. */
-static inline int32_t vsv_q_sub(int32_t a, int32_t b) {
-#if defined(__GNUC__) && (__GNUC__ >= 5)
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sub(int32_t a, int32_t b) {
+#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
+  /* Armv6-M: subs + bvc, as vsv_q_add (the wrapped difference has the opposite sign of a) */
+  int32_t r, t;
+  __asm__(".syntax unified\n\t"
+          "subs %0, %2, %3\n\t"
+          "bvc 1f\n\t"
+          "asrs %1, %0, #31\n\t"
+          "movs %0, #1\n\t"
+          "lsls %0, %0, #31\n\t"
+          "adds %0, %0, %1\n"
+          "1:\n\t"
+          ".syntax divided" /* GCC wraps Thumb-1 inline asm in divided syntax */
+          : "=&l"(r), "=&l"(t)
+          : "l"(a), "l"(b)
+          : "cc");
+  return r;
+#elif defined(__GNUC__) && (__GNUC__ >= 5)
   int32_t r;
   if (__builtin_sub_overflow(a, b, &r)) return (a < 0) ? INT32_MIN : INT32_MAX;
   return r;
@@ -200,11 +242,6 @@ static inline int32_t vsv_q_gain_apply(vsv_q_gain_t g, int32_t x) {
  *  hi = (x >> 16) k, lo = (x & 0xffff) k as formed by vsv_q_mul_fast. */
 int32_t vsv_q_mul_fast_lo_shift(int32_t hi, int32_t lo, uint32_t s);
 
-#if defined(__GNUC__)
-#define VSV_Q_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define VSV_Q_ALWAYS_INLINE
-#endif
 
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_fast(int32_t x, int32_t k, uint32_t s) {
   int32_t hi = (x >> 16) * k;                             /* |.| <= 2^15 32767 < 2^30 */
@@ -222,7 +259,7 @@ static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_fast(int32_t x, int32_t k, u
  * x * w / 2^15 for a Q15 factor w (|w| <= 32767, e.g. a vsv_q_sin_hpi_q15 value), rounding
  * half up, SATURATING (|x w / 2^15| may exceed 2^31 only for |x| near 2^31). Two MULS.
  */
-static inline int32_t vsv_q_mul_q15(int32_t x, int32_t w) {
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_q15(int32_t x, int32_t w) {
   int32_t hi = (x >> 16) * w;
   int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * w;
   int32_t q = hi + (lo >> 16);                            /* floor(x w / 2^16) */
@@ -248,6 +285,23 @@ int32_t vsv_q_sin_hpi_q15(int32_t x_q31);
  * vsv_q_sin_hpi_q15(x) alone would quantise x to 16 bits. 16x16 MULS only.
  */
 int32_t vsv_q_sinc_hpi_q14(int32_t x_q31);
+
+/* The two 16-bit sines on a Q15 magnitude ax in [0, 32767] (= |x_q31| >> 16), inline for the
+ * RC boundary layers: vsv_q_sinc_hpi_q14(x) == vsv_q_sinc_hpi_q14_x15(|x| >> 16) and
+ * |vsv_q_sin_hpi_q15(x)| == vsv_q_sin_hpi_q15_x15(|x| >> 16) (the functions above are these).
+ * Coefficients (Q14 C0, Q15 others): see vsv_q.c. 16x16 MULS only, no overflow
+ * (|p x2| < 2^30 at every step). */
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sinc_hpi_q14_x15(int32_t ax) {
+  const int32_t x2 = (ax * ax + (1 << 14)) >> 15;
+  int32_t p = -142;                          /* C3, Q15 */
+  p = 2603 + ((p * x2 + (1 << 14)) >> 15);   /* C2 */
+  p = -21165 + ((p * x2 + (1 << 14)) >> 15); /* C1 */
+  return 25736 + ((p * x2 + (1 << 15)) >> 16); /* C0 (Q14); result Q14 in [1, pi/2] */
+}
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sin_hpi_q15_x15(int32_t ax) {
+  const int32_t r = (ax * vsv_q_sinc_hpi_q14_x15(ax) + (1 << 13)) >> 14; /* Q15 */
+  return (r > 32767) ? 32767 : r;
+}
 
 /**
  * Gain application with the fast path: vsv_q_mul_fast when the mantissa has 16 bits
