@@ -6,6 +6,8 @@ add_library(vsv_codec STATIC
     vsv_e2e.c
     vsv_codec_ctrl.c
     vsv_codec_fast.c
+    vsv_codec_raw.c
+    vsv_codec_q.c
     vsv_codec_peer.c
     vsv_codec_str.c
     gen/vsv_dbc_ctrl.c

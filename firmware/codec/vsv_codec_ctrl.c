@@ -1,5 +1,5 @@
 /* Physical-units codec, controller role: decode the frames the controller receives, encode
- * the frames it sends. Bit layout: gen/vsv_dbc_ctrl.c (cantools --node VSV_CTRL). The manual
+ * VSV_CMD (VSV_STATUS, integer only: vsv_codec_raw.c). Bit layout: gen/vsv_dbc_ctrl.c (cantools --node VSV_CTRL). The manual
  * is vsv/vsv_codec.h. */
 #include <string.h>
 
@@ -145,25 +145,4 @@ int32_t vsv_codec_encode_cmd(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
   (void)vsv_dbc_ctrl_vsv_cmd_pack(out->data, &m, VSV_CODEC_DLC);
   (void)vsv_e2e_protect(tx, VSV_CODEC_DATA_ID(VSV_CODEC_ID_CMD), out);
   return (sat != 0u) ? VSV_CODEC_E_SATURATED : VSV_OK;
-}
-
-int32_t vsv_codec_encode_status(const vsv_codec_status_t *in, vsv_e2e_tx_t *tx,
-                                vsv_can_frame_t *out) {
-  struct vsv_dbc_ctrl_vsv_status_t m;
-  if (in == NULL || tx == NULL || out == NULL) {
-    return VSV_E_NULL;
-  }
-  if (in->mode > VSV_CODEC_MODE_MAX || tx->counter > VSV_E2E_COUNTER_MASK) {
-    return VSV_E_RANGE;
-  }
-  m.crc = 0u;
-  m.counter = 0u;
-  m.mode = in->mode;
-  m.tick = in->tick;
-  m.status_word = in->status;
-  out->id = (uint16_t)VSV_CODEC_ID_STATUS;
-  out->dlc = (uint8_t)VSV_CODEC_DLC;
-  (void)vsv_dbc_ctrl_vsv_status_pack(out->data, &m, VSV_CODEC_DLC);
-  (void)vsv_e2e_protect(tx, VSV_CODEC_DATA_ID(VSV_CODEC_ID_STATUS), out);
-  return VSV_OK;
 }

@@ -7,20 +7,14 @@
 #include <stdint.h>
 
 #include "vsv/vsv_codec.h"
+#include "vsv_e2e_internal.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Raw limits (= DBC [min|max] / scale) and LSBs per unit (= 1 / scale). */
-#define VSV_CODEC_POS_RAW_MAX 15000000
-#define VSV_CODEC_POS_PER_M 5e7f /* exact in float */
-#define VSV_CODEC_FORCE_RAW_MAX 8000000
-#define VSV_CODEC_FORCE_PER_N 100.0f
-#define VSV_CODEC_SPEED_RAW_MAX 8000000
-#define VSV_CODEC_SPEED_PER_RAD_S 1e4f
-#define VSV_CODEC_VOLT_RAW_MAX 3000000
-#define VSV_CODEC_VOLT_PER_V 1e4f
+/* Raw limits and LSBs per unit of the node's signals: vsv/vsv_codec.h (public: the node
+ * converts raw values itself). */
 #define VSV_CODEC_PRESS_RAW_MAX 50000
 #define VSV_CODEC_PRESS_PER_PA 1e-3f
 
@@ -66,7 +60,8 @@ static inline int32_t vsv_codec_to_raw(float x, float per_unit, float x_min, flo
   return r;
 }
 
-/** Raw -> physical: raw / per_unit (correctly rounded when per_unit is exact). */
+/** Raw -> physical: raw / per_unit (correctly rounded when per_unit is exact). The same
+ *  expression as VSV_CODEC_POS_M & co. (vsv_codec.h). */
 static inline float vsv_codec_from_raw(int32_t raw, float per_unit) {
   return (float)raw / per_unit;
 }
@@ -80,6 +75,39 @@ static inline float vsv_codec_from_raw(int32_t raw, float per_unit) {
 #define VSV_CODEC_CRC_SEED_POS 0x03u
 #define VSV_CODEC_CRC_SEED_FORCE 0xD7u
 #define VSV_CODEC_CRC_SEED_SPEED 0x9Bu
+
+/* Frame CRC (dlc 8): CRC-8 J1850 over the data ID (low, high byte) and data[1..7], unrolled,
+ * from the state after the data ID (seed, a per-frame constant). */
+static inline uint8_t vsv_codec_crc8_frame8(uint8_t seed, const uint8_t *d) {
+  const uint8_t *t = vsv_e2e_crc8_table;
+  uint8_t c = seed;
+  c = t[(uint8_t)(c ^ d[1])];
+  c = t[(uint8_t)(c ^ d[2])];
+  c = t[(uint8_t)(c ^ d[3])];
+  c = t[(uint8_t)(c ^ d[4])];
+  c = t[(uint8_t)(c ^ d[5])];
+  c = t[(uint8_t)(c ^ d[6])];
+  c = t[(uint8_t)(c ^ d[7])];
+  return (uint8_t)(c ^ VSV_E2E_CRC8_XOR);
+}
+
+/* VSV_CMD from its raw voltage: Counter 8|4, DriveEnable 12|1, Tick 16|16, Voltage 32|24
+ * (two's complement), byte 7 0; then the CRC; the counter steps. */
+static inline void vsv_codec_put_cmd(uint16_t tick, uint8_t drive_enable, uint32_t v, vsv_e2e_tx_t *tx,
+                    vsv_can_frame_t *out) {
+  uint8_t *d = out->data;
+  out->id = (uint16_t)VSV_CODEC_ID_CMD;
+  out->dlc = (uint8_t)VSV_CODEC_DLC;
+  d[1] = (uint8_t)(tx->counter | ((drive_enable != 0u) ? 0x10u : 0u));
+  d[2] = (uint8_t)(tick & 0xFFu);
+  d[3] = (uint8_t)(tick >> 8);
+  d[4] = (uint8_t)(v & 0xFFu);
+  d[5] = (uint8_t)((v >> 8) & 0xFFu);
+  d[6] = (uint8_t)((v >> 16) & 0xFFu);
+  d[7] = 0u;
+  d[VSV_E2E_CRC_BYTE] = vsv_codec_crc8_frame8((uint8_t)VSV_CODEC_CRC_SEED_CMD, d);
+  tx->counter = (uint8_t)((tx->counter + 1u) & VSV_E2E_COUNTER_MASK);
+}
 
 /* Frame header check shared by the decoders. */
 static inline int32_t vsv_codec_check_frame(const vsv_can_frame_t *frame, uint16_t id) {

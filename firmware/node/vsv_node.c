@@ -1,4 +1,6 @@
-/* FADEC actuator-controller node logic. The manual is vsv/vsv_node.h. */
+/* FADEC actuator-controller node logic. The manual is vsv/vsv_node.h. Written once against
+ * the controller binding vsv/vsv_node_ctl.h (float, or fixed-point with VSV_NODE_FIXED=1):
+ * firmware/node/CMakeLists.txt compiles it once per binding. */
 #include "vsv/vsv_node.h"
 
 #include <string.h>
@@ -9,7 +11,7 @@
 #define VSV_NODE_MAX_SENSOR_TIMEOUT 1000u
 #define VSV_NODE_MAX_FADEC_TIMEOUT 60000u
 
-static const vsv_controller_out_t k_no_ctrl_out; /* all zero */
+static const vsv_node_ctl_out_t k_no_ctrl_out; /* all zero */
 
 /* The node's sensor indices are the codec fast path's. */
 typedef char vsv_node_assert_sensor_idx[((int)VSV_NODE_SENSOR_POS == (int)VSV_CODEC_SENSOR_POS &&
@@ -50,8 +52,7 @@ int32_t vsv_node_config_check(const vsv_node_config_t *cfg) {
   if (cfg->max_delta_counter < 1u || cfg->max_delta_counter > VSV_E2E_MAX_DELTA_LIMIT) {
     return VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA;
   }
-  /* A NaN passes here and is named by the controller's own check (ctrl.u_max_v). */
-  if (cfg->ctrl.u_max_v > VSV_CODEC_VOLT_MAX_V) {
+  if (vsv_node_ctl_umax_over_frame(&cfg->ctrl) != 0) {
     return VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME;
   }
   return VSV_OK;
@@ -78,7 +79,7 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
     return rc;
   }
   /* Validates the controller config now (not first at activation). */
-  rc = vsv_controller_init(&cfg->ctrl, &st->ctrl, cfg->ctrl.ref.y_min_m);
+  rc = vsv_node_ctl_init(&cfg->ctrl, &st->ctrl, vsv_node_ctl_y_min(&cfg->ctrl));
   if (rc != VSV_OK) {
     memset(st, 0, sizeof *st);
     return rc;
@@ -120,14 +121,15 @@ static int32_t e2e_check(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame
   return VSV_OK;
 }
 
-/* A sensor frame: the codec's fused E2E check + decode (vsv_codec_rx_sensor, the same result
- * as vsv_e2e_check then vsv_codec_decode_*: the counter advances only for a frame that passed
- * the CRC, the value is decoded only from an accepted frame). */
+/* A sensor frame: the codec's fused E2E check + decode to the raw value
+ * (vsv_codec_rx_sensor_raw, the same result as vsv_e2e_check then vsv_codec_decode_*: the
+ * counter advances only for a frame that passed the CRC, the value is range-checked only in
+ * an accepted frame). The raw value is converted when the set is taken (vsv_node_take_set). */
 static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
-  vsv_codec_sensor_t v;
+  vsv_codec_sensor_raw_t v;
   int32_t e2e = (int32_t)VSV_E2E_OK;
-  const int32_t rc = vsv_codec_rx_sensor(idx, st->rx_cfg[idx].max_delta_counter, &st->rx[idx],
-                                         frame, &e2e, &v);
+  const int32_t rc = vsv_codec_rx_sensor_raw(idx, st->rx_cfg[idx].max_delta_counter,
+                                             &st->rx[idx], frame, &e2e, &v);
   st->last_e2e = e2e;
   if (e2e == (int32_t)VSV_E2E_OK_SOME_LOST) {
     st->events |= VSV_NODE_ST_FRAMES_LOST;
@@ -139,7 +141,7 @@ static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame
   if (v.sensor_fault != 0u) {
     st->events |= VSV_NODE_ST_SENSOR_FAULT;
   }
-  st->sample[idx].value = v.value;
+  st->sample[idx].raw = v.raw;
   st->sample[idx].tick = v.tick;
   st->sample[idx].fault = v.sensor_fault;
   st->sample[idx].fresh = 1u;
@@ -147,17 +149,17 @@ static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame
 }
 
 static int32_t on_dmd(vsv_node_state_t *st, const vsv_can_frame_t *frame) {
-  vsv_codec_dmd_t v;
+  vsv_codec_dmd_raw_t v;
   int32_t rc = e2e_check(st, VSV_NODE_RX_DMD, frame);
   if (rc != VSV_OK) {
     return rc;
   }
-  rc = vsv_codec_decode_dmd(frame, &v);
+  rc = vsv_codec_decode_dmd_raw(frame, &v);
   if (rc != VSV_OK) {
     st->events |= VSV_NODE_ST_DECODE_ERROR;
     return rc;
   }
-  st->demand_m = v.demand_m;
+  st->demand_m = vsv_node_ctl_demand(v.demand_raw);
   st->mode_request = v.mode_request;
   st->has_demand = 1u;
   st->dmd_fresh = 1u;
@@ -195,7 +197,7 @@ int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
 }
 
 /* 1 and the measurements when the three sensors hold a complete, valid, newer set. */
-int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick) {
+int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_node_ctl_meas_t *meas, uint16_t *tick) {
   vsv_node_sample_t *s = st->sample;
   const uint16_t t = s[0].tick;
   /* The three samples, unrolled (VSV_NODE_SENSOR_COUNT == 3 is asserted above). */
@@ -214,9 +216,8 @@ int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick
   s[2].fresh = 0u;
   st->last_set_tick = t;
   st->has_last_set = 1u;
-  meas->y_m = s[VSV_NODE_SENSOR_POS].value;
-  meas->force_n = s[VSV_NODE_SENSOR_FORCE].value;
-  meas->omega_rad_s = s[VSV_NODE_SENSOR_SPEED].value;
+  vsv_node_ctl_meas(meas, s[VSV_NODE_SENSOR_POS].raw, s[VSV_NODE_SENSOR_FORCE].raw,
+                    s[VSV_NODE_SENSOR_SPEED].raw);
   *tick = t;
   return 1;
 }
@@ -229,10 +230,10 @@ static void enter_failsafe(vsv_node_state_t *st, uint32_t cause) {
 }
 
 /* INIT -> ACTIVE: controller from the measured position, then the demand. */
-static int32_t activate(const vsv_node_config_t *cfg, vsv_node_state_t *st, float y0_m) {
-  int32_t rc = vsv_controller_init(&cfg->ctrl, &st->ctrl, y0_m);
+static int32_t activate(const vsv_node_config_t *cfg, vsv_node_state_t *st, vsv_node_pos_t y0) {
+  int32_t rc = vsv_node_ctl_init(&cfg->ctrl, &st->ctrl, y0);
   if (rc == VSV_OK) {
-    rc = vsv_controller_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m);
+    rc = vsv_node_ctl_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m);
   }
   if (rc != VSV_OK) {
     st->events |= VSV_NODE_ST_DEMAND_REJECTED;
@@ -248,15 +249,14 @@ static int32_t activate(const vsv_node_config_t *cfg, vsv_node_state_t *st, floa
 
 int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                       vsv_node_output_t *out) {
-  vsv_meas_t meas;
+  vsv_node_ctl_meas_t meas = {0};
   uint16_t set_tick = 0u;
   int32_t have_set;
   uint8_t fadec_fresh;
   uint8_t drive = 0u;
-  float u_v = 0.0f;
+  vsv_node_volt_t u_v = 0;
   uint32_t state_bits = 0u;
   uint32_t status;
-  vsv_codec_cmd_t cmd;
   int32_t rc;
 
   if (out == NULL) {
@@ -273,9 +273,6 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   st->counters.ticks = u32_sat_inc(st->counters.ticks);
 
   /* Inputs of this tick. */
-  meas.y_m = 0.0f;
-  meas.force_n = 0.0f;
-  meas.omega_rad_s = 0.0f;
   have_set = vsv_node_take_set(st, &meas, &set_tick);
   fadec_fresh = st->dmd_fresh;
   st->dmd_fresh = 0u;
@@ -294,11 +291,11 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   if (st->mode == (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u &&
       st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_ACTIVE && have_set != 0 &&
       (cfg->fadec_timeout_ticks == 0u || st->fadec_silent_ticks <= cfg->fadec_timeout_ticks)) {
-    (void)activate(cfg, st, meas.y_m);
+    (void)activate(cfg, st, vsv_node_ctl_meas_y(&meas));
   } else if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && fadec_fresh != 0u &&
              st->demand_m != st->demand_applied_m) {
     /* A new demand (the FADEC repeats an unchanged one: no re-planning then). */
-    if (vsv_controller_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m) == VSV_OK) {
+    if (vsv_node_ctl_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m) == VSV_OK) {
       st->demand_applied_m = st->demand_m;
     } else {
       st->events |= VSV_NODE_ST_DEMAND_REJECTED;
@@ -320,13 +317,13 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE) {
     int32_t missed = 1;
     if (have_set != 0) {
-      rc = vsv_controller_step(&cfg->ctrl, &st->ctrl, &meas, &out->ctrl);
+      rc = vsv_node_ctl_step(&cfg->ctrl, &st->ctrl, &meas, &out->ctrl);
       out->ran_law = 1u;
       st->ctrl_status_acc |= out->ctrl.status & 0xFFFFu;
       if (rc != VSV_OK) {
         enter_failsafe(st, VSV_NODE_ST_CTRL_ERROR);
       } else {
-        u_v = out->ctrl.u_v;
+        u_v = vsv_node_ctl_u(&out->ctrl);
         drive = 1u;
         missed = ((out->ctrl.status & VSV_STATUS_FAULT_MASK) != 0u) ? 1 : 0;
         if (missed == 0) {
@@ -352,7 +349,7 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
     out->ctrl = k_no_ctrl_out; /* defined contents when the law did not run */
   }
   if (st->mode != (uint8_t)VSV_NODE_MODE_ACTIVE) {
-    u_v = 0.0f;
+    u_v = 0;
     drive = 0u;
   }
   if (st->mode == (uint8_t)VSV_NODE_MODE_FAILSAFE) {
@@ -361,18 +358,11 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
 
   /* VSV_CMD. */
   st->cmd_tick = (have_set != 0) ? set_tick : (uint16_t)(st->cmd_tick + 1u);
-  cmd.tick = st->cmd_tick;
-  cmd.drive_enable = drive;
-  cmd.u_v = u_v;
-  rc = vsv_codec_encode_cmd_fast(&cmd, &st->tx_cmd, &out->frames[0]);
-  if (rc == VSV_CODEC_E_NAN) { /* cannot happen (the controller output is finite) */
-    cmd.u_v = 0.0f;
-    cmd.drive_enable = 0u;
-    (void)vsv_codec_encode_cmd_fast(&cmd, &st->tx_cmd, &out->frames[0]);
-  }
+  vsv_node_ctl_sanitize(&u_v, &drive); /* float: a NaN (cannot happen) sends 0 V, drive off */
+  (void)vsv_node_ctl_encode_cmd(st->cmd_tick, drive, u_v, &st->tx_cmd, &out->frames[0]);
   out->count = 1u;
-  st->u_last_v = cmd.u_v;
-  st->drive_last = cmd.drive_enable;
+  st->u_last_v = u_v;
+  st->drive_last = drive;
 
   /* VSV_STATUS. */
   status = (st->ctrl_status_acc & 0xFFFFu) | st->events | state_bits;
@@ -393,11 +383,33 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   st->prev_mode = st->mode;
 
   out->mode = st->mode;
-  out->drive_enable = cmd.drive_enable;
-  out->tick = cmd.tick;
-  out->u_v = cmd.u_v;
+  out->drive_enable = drive;
+  out->tick = st->cmd_tick;
+  out->u_v = u_v;
   return VSV_OK;
 }
+
+#if VSV_NODE_FIXED
+#include "vsv/vsv_controller.h" /* the config field numbers only (as vsv_controller_q.c) */
+
+/* The fixed-point controller's config errors (vsv_controller_q_init: the float field numbers
+ * of vsv_controller.h for the top-level fields; the others are the modules'). */
+static const char *ctl_field_name(int32_t code) {
+  switch (code) {
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_LAW: return "ctrl.law (RC, SMC or HTI)";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_UMAX: return "ctrl.u_max";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_YMIN: return "ctrl.y_min";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_YMAX: return "ctrl.y_max";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_FMAX: return "ctrl.force_max";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_WMAX: return "ctrl.omega_max";
+    default:
+      return (code <= VSV_E_CONFIG_BASE - 1 && code > VSV_E_CONFIG_BASE - 200)
+                 ? "ctrl (a fixed-point module's field)" : "";
+  }
+}
+#else
+static const char *ctl_field_name(int32_t code) { return vsv_controller_config_field_name(code); }
+#endif
 
 const char *vsv_node_config_field_name(int32_t code) {
   switch (code) {
@@ -406,7 +418,7 @@ const char *vsv_node_config_field_name(int32_t code) {
     case VSV_E_CONFIG_BASE - VSV_NODE_F_STATUS_PERIOD: return "status_period_ticks";
     case VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA: return "max_delta_counter";
     case VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME: return "ctrl.u_max_v (above the VSV_CMD range)";
-    default: return vsv_controller_config_field_name(code);
+    default: return ctl_field_name(code);
   }
 }
 

@@ -12,9 +12,10 @@ extern "C" {
 /** Node-field checks of vsv_node_init (cfg != NULL). */
 int32_t vsv_node_config_check(const vsv_node_config_t *cfg);
 
-/** Takes the complete sensor set if there is one: returns 1 with *meas and *tick and marks
- *  the samples consumed, else 0 (nothing changed). */
-int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_meas_t *meas, uint16_t *tick);
+/** Takes the complete sensor set if there is one: returns 1 with *meas (the raw values
+ *  converted by the binding, vsv_node_ctl_meas) and *tick and marks the samples consumed,
+ *  else 0 (nothing changed). */
+int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_node_ctl_meas_t *meas, uint16_t *tick);
 
 #ifdef __cplusplus
 }

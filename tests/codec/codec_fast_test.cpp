@@ -239,3 +239,157 @@ TEST(CodecFastPath, CrcSeedsAreTheDataIdPrefix) {
     EXPECT_EQ(unsigned(c), e.seed) << "id 0x" << std::hex << e.id;
   }
 }
+
+// ---- raw / fixed-point path (the fixed-point node: vsv_node_q) ------------------------------
+
+TEST(CodecRawPath, SensorRawEqualsFloatPathAndGeneric) {
+  for (uint32_t s = 0; s < VSV_CODEC_SENSOR_COUNT; ++s) {
+    for (uint32_t raw : raws_of(s)) {
+      const vsv_can_frame_t f = sensor_frame(s, raw, 77u, 1u, 3);
+      vsv_e2e_rx_t rr{}, rg{};
+      const Generic g = generic_rx(s, 3, &rg, f);
+      vsv_codec_sensor_raw_t v{};
+      int32_t e2e = -999;
+      const int32_t rc = vsv_codec_rx_sensor_raw(s, 3, &rr, &f, &e2e, &v);
+      EXPECT_EQ(rc, g.rc);
+      EXPECT_EQ(e2e, g.e2e);
+      EXPECT_EQ(std::memcmp(&rr, &rg, sizeof rr), 0);
+      if (rc == VSV_OK) {
+        const float x = (s == VSV_CODEC_SENSOR_POS)     ? VSV_CODEC_POS_M(v.raw)
+                        : (s == VSV_CODEC_SENSOR_FORCE) ? VSV_CODEC_FORCE_N(v.raw)
+                                                        : VSV_CODEC_SPEED_RAD_S(v.raw);
+        EXPECT_EQ(std::memcmp(&x, &g.v.value, 4), 0) << "sensor " << s << " raw " << v.raw;
+        EXPECT_EQ(v.tick, 77u);
+        EXPECT_EQ(v.sensor_fault, 1u);
+        const int32_t expect = (s == VSV_CODEC_SENSOR_POS) ? int32_t(raw)
+                                                            : (int32_t(raw << 8) >> 8);
+        EXPECT_EQ(v.raw, expect);
+      }
+    }
+  }
+}
+
+TEST(CodecRawPath, DmdRawEqualsGeneric) {
+  const std::vector<uint32_t> raws = {0u, 1u, 7500000u, 14999999u, 15000000u, 15000001u,
+                                      0xFFFFFFu};
+  int ok = 0;
+  for (uint32_t raw : raws) {
+    for (uint8_t mode = 0; mode < 16; ++mode) {
+      for (uint8_t dlc : {uint8_t(8), uint8_t(7)}) {
+        for (uint16_t id : {uint16_t(VSV_CODEC_ID_DMD), uint16_t(VSV_CODEC_ID_POS)}) {
+          vsv_can_frame_t f{};
+          f.id = id;
+          f.dlc = dlc;
+          vsv_dbc_fadec_dmd_t m{};
+          m.mode_request = mode;
+          m.pos_demand = raw;
+          ASSERT_EQ(vsv_dbc_fadec_dmd_pack(f.data, &m, 8), 8);
+          vsv_codec_dmd_t g{};
+          vsv_codec_dmd_raw_t r{};
+          const int32_t rg = vsv_codec_decode_dmd(&f, &g);
+          const int32_t rr = vsv_codec_decode_dmd_raw(&f, &r);
+          EXPECT_EQ(rr, rg) << "raw " << raw << " mode " << int(mode);
+          if (rg == VSV_OK) {
+            EXPECT_EQ(r.mode_request, g.mode_request);
+            const float d = VSV_CODEC_POS_M(r.demand_raw);
+            EXPECT_EQ(std::memcmp(&d, &g.demand_m, 4), 0);
+            ++ok;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(ok, 5);
+  vsv_codec_dmd_raw_t r{};
+  vsv_can_frame_t f{};
+  EXPECT_EQ(vsv_codec_decode_dmd_raw(nullptr, &r), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_decode_dmd_raw(&f, nullptr), VSV_E_NULL);
+}
+
+// Every raw value of the DBC range: q is the correctly rounded raw * 2^a / D, checked in
+// exact integer arithmetic (|q D - raw 2^a| < D / 2; D is odd, so no ties exist).
+void expect_exact_scaling(int32_t (*conv)(int32_t), int32_t lo, int32_t hi, int a, int64_t d,
+                          const char *what) {
+  int64_t worst = 0;
+  int32_t bad = 0;
+  for (int32_t raw = lo; raw <= hi; ++raw) {
+    const int64_t err2 = 2 * (int64_t(conv(raw)) * d - (int64_t(raw) << a));
+    const int64_t e = err2 < 0 ? -err2 : err2;
+    if (e >= d) ++bad;
+    if (e > worst) worst = e;
+  }
+  EXPECT_EQ(bad, 0) << what;
+  EXPECT_LT(worst, d) << what;
+  // the signs are symmetric (round half away from zero of the magnitude)
+  EXPECT_EQ(conv(-hi > lo ? -hi : lo), lo < 0 ? -conv(hi) : conv(lo)) << what;
+}
+
+TEST(CodecRawPath, PositionToQ31IsExactOverTheWholeRange) {
+  expect_exact_scaling(vsv_codec_pos_q31, 0, VSV_CODEC_POS_RAW_MAX, 24, 390625, "pos");
+  EXPECT_EQ(vsv_codec_pos_q31(0), 0);
+  EXPECT_EQ(vsv_codec_pos_q31(VSV_CODEC_POS_RAW_MAX), 644245094);  // 0.3 * 2^31 rounded
+}
+
+TEST(CodecRawPath, ForceToQ12IsExactOverTheWholeRange) {
+  expect_exact_scaling(vsv_codec_force_q12, -VSV_CODEC_FORCE_RAW_MAX, VSV_CODEC_FORCE_RAW_MAX,
+                       10, 25, "force");
+  EXPECT_EQ(vsv_codec_force_q12(100), 4096);  // 1 N
+}
+
+TEST(CodecRawPath, SpeedToQ19IsExactOverTheWholeRange) {
+  expect_exact_scaling(vsv_codec_speed_q19, -VSV_CODEC_SPEED_RAW_MAX, VSV_CODEC_SPEED_RAW_MAX,
+                       15, 625, "speed");
+  EXPECT_EQ(vsv_codec_speed_q19(10000), 1 << 19);  // 1 rad/s
+}
+
+// Q14.17 V -> 0.1 mV raw: round half away from zero of u 625 / 2^13 (exact in long double),
+// saturation above 300 V; and the Q frame decodes (generic cantools path) to that raw.
+TEST(CodecRawPath, CmdFromQ17RoundsHalfAwayAndSaturates) {
+  const int32_t umax = 300 << 17;
+  std::vector<int32_t> us = {0, 1, -1, 6, 7, -7, 13, -13, umax, -umax, umax - 1, umax + 1,
+                             -umax - 1, INT32_MAX, INT32_MIN, 131072, -131072, 123456789 / 4};
+  for (int32_t k = -8192 * 3; k <= 8192 * 3; ++k) us.push_back(k);         // every tie region
+  for (int32_t k = 0; k < 4000; ++k) us.push_back(int32_t(k * 19661u) - umax);  // the range
+  for (int32_t u : us) {
+    uint8_t sat = 0;
+    const int32_t r = vsv_codec_volt_raw_from_q17(u, &sat);
+    const long double m = std::fabs((long double)u);
+    const bool over = m > (long double)umax;
+    const long double ref = over ? 3000000.0L : std::floor(m * 625.0L / 8192.0L + 0.5L);
+    EXPECT_EQ((long double)(u < 0 ? -r : r), ref) << "u " << u;
+    EXPECT_EQ(sat, over ? 1u : 0u) << "u " << u;
+    vsv_codec_cmd_q_t in{uint16_t(u & 0xFFFF), uint8_t(u & 1), u};
+    vsv_e2e_tx_t tx{uint8_t(u & 15)};
+    vsv_can_frame_t f{};
+    const int32_t rc = vsv_codec_encode_cmd_q(&in, &tx, &f);
+    EXPECT_EQ(rc, over ? VSV_CODEC_E_SATURATED : VSV_OK);
+    EXPECT_EQ(tx.counter, uint8_t(((u & 15) + 1) & 15));
+    vsv_dbc_vsv_cmd_t m2{};
+    ASSERT_EQ(vsv_dbc_vsv_cmd_unpack(&m2, f.data, 8), 0);
+    EXPECT_EQ(m2.voltage, u < 0 ? -int32_t(ref) : int32_t(ref));
+    EXPECT_EQ(m2.tick, uint16_t(u & 0xFFFF));
+    EXPECT_EQ(m2.drive_enable, uint8_t(u & 1));
+    vsv_e2e_rx_config_t cfg{VSV_CODEC_DATA_ID(VSV_CODEC_ID_CMD), VSV_CODEC_DLC, 3};
+    vsv_e2e_rx_t rx{};
+    EXPECT_EQ(vsv_e2e_check(&cfg, &rx, &f), VSV_E2E_INITIAL) << "CRC of the Q frame";
+  }
+  // The Q frame equals the float frame whenever the float path is exact (u = j 2^-17 V with
+  // j a multiple of 2^13 / gcd: integer multiples of 1/16 V, 625 raw each).
+  for (int32_t j = -4800; j <= 4800; j += 7) {
+    const int32_t u = j << 13;  // j / 16 V
+    vsv_codec_cmd_q_t qi{5u, 1u, u};
+    vsv_codec_cmd_t fi{5u, 1u, float(j) / 16.0f};
+    vsv_e2e_tx_t tq{9}, tf{9};
+    vsv_can_frame_t fq{}, ff{};
+    EXPECT_EQ(vsv_codec_encode_cmd_q(&qi, &tq, &fq), vsv_codec_encode_cmd_fast(&fi, &tf, &ff));
+    EXPECT_EQ(std::memcmp(&fq, &ff, sizeof fq), 0) << j;
+  }
+  vsv_codec_cmd_q_t in{};
+  vsv_e2e_tx_t tx{0};
+  vsv_can_frame_t f{};
+  EXPECT_EQ(vsv_codec_encode_cmd_q(nullptr, &tx, &f), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_encode_cmd_q(&in, nullptr, &f), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_encode_cmd_q(&in, &tx, nullptr), VSV_E_NULL);
+  vsv_e2e_tx_t bad{16};
+  EXPECT_EQ(vsv_codec_encode_cmd_q(&in, &bad, &f), VSV_E_RANGE);
+}

@@ -1,6 +1,9 @@
 // Node logic: frames in => command out (bit-identical to the controller called directly),
 // demand handling, the timeout rule (missing frame, bad CRC, repeated counter, stale tick,
 // sensor fault, FADEC silence), mode logic, determinism, config errors.
+// One source for both controller bindings (vsv/vsv_node_ctl.h): vsv_node_test runs it against
+// the float node (vsv_node), vsv_node_q_test against the fixed-point node (vsv_node_q, which
+// exports VSV_NODE_FIXED=1); the helpers below are the only binding-specific code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,9 +15,31 @@ extern "C" {
 #include "vsv/vsv_controller.h"
 #include "vsv/vsv_node.h"
 #include "vsv_node_internal.h"
+#if VSV_NODE_FIXED
+#include "vsv/vsv_q_convert.h"
+#include "vsv/vsv_q_scaling.h"
+#endif
 }
 
 namespace {
+
+// ---- the binding under test ---------------------------------------------------------------
+#if VSV_NODE_FIXED
+vsv_node_ctl_config_t to_ctl(const vsv_controller_config_t &f) {
+  vsv_controller_q_config_t q;
+  std::memset(&q, 0, sizeof q);
+  EXPECT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+  return q;
+}
+double volts(vsv_node_volt_t u) { return std::ldexp(double(u), -VSV_QF_VOLT_V); }
+double meters(vsv_node_pos_t y) { return std::ldexp(double(y), -VSV_QF_Y_M); }
+vsv_node_pos_t yd_of(const vsv_node_ctl_out_t &o) { return o.ref.yd; }
+#else
+vsv_node_ctl_config_t to_ctl(const vsv_controller_config_t &f) { return f; }
+double volts(vsv_node_volt_t u) { return double(u); }
+double meters(vsv_node_pos_t y) { return double(y); }
+vsv_node_pos_t yd_of(const vsv_node_ctl_out_t &o) { return o.yd_m; }
+#endif
 
 vsv_controller_config_t controller_config() {
   vsv_controller_config_t c;
@@ -42,10 +67,11 @@ vsv_controller_config_t controller_config() {
   return c;
 }
 
-vsv_node_config_t node_config(uint16_t n = 5, uint16_t m = 50, uint8_t period = 10) {
+vsv_node_config_t node_config(uint16_t n = 5, uint16_t m = 50, uint8_t period = 10,
+                              const vsv_controller_config_t &ctrl = controller_config()) {
   vsv_node_config_t cfg;
   std::memset(&cfg, 0, sizeof cfg);
-  cfg.ctrl = controller_config();
+  cfg.ctrl = to_ctl(ctrl);
   vsv_node_config_defaults(&cfg);
   cfg.sensor_timeout_ticks = n;
   cfg.fadec_timeout_ticks = m;
@@ -132,46 +158,69 @@ TEST(Node, InitSendsZeroVoltsDriveOffAndStatus) {
 
 TEST(Node, FramesInCommandOutBitIdenticalToDirectController) {
   Rig r(node_config());
-  vsv_controller_state_t ref{};
-  vsv_controller_out_t ref_out{};
+  vsv_node_ctl_state_t ref{};
+  vsv_node_ctl_out_t ref_out{};
   r.step();  // INIT tick
   const int k_act = r.k;
   const vsv_node_output_t first = r.activate(0.12f);
   ASSERT_EQ(first.mode, VSV_NODE_MODE_ACTIVE);
-  // Reference: the same controller fed the decoded (quantised) measurements directly.
+  // Reference: the same controller fed the decoded (quantised) measurements directly: the
+  // frames' raw values through the binding's conversion (float: = the generic decoders).
   auto decoded = [](int k) {
     Peers p;
     auto fr = p.sensors(uint16_t(k), meas_y(k), meas_f(k), meas_w(k));
+    int32_t raw[3] = {0, 0, 0};
+    for (uint32_t s = 0; s < 3; ++s) {
+      vsv_e2e_rx_t rx{};
+      int32_t e2e = 0;
+      vsv_codec_sensor_raw_t v{};
+      EXPECT_EQ(vsv_codec_rx_sensor_raw(s, 3, &rx, &fr[s], &e2e, &v), VSV_OK);
+      raw[s] = v.raw;
+    }
+    vsv_node_ctl_meas_t m;
+    vsv_node_ctl_meas(&m, raw[0], raw[1], raw[2]);
+#if !VSV_NODE_FIXED
     vsv_codec_pos_t a{};
     vsv_codec_force_t b{};
     vsv_codec_speed_t c{};
     vsv_codec_decode_pos(&fr[0], &a);
     vsv_codec_decode_force(&fr[1], &b);
     vsv_codec_decode_speed(&fr[2], &c);
-    return vsv_meas_t{a.y_m, b.force_n, c.omega_rad_s};
+    EXPECT_EQ(m.y_m, a.y_m);
+    EXPECT_EQ(m.force_n, b.force_n);
+    EXPECT_EQ(m.omega_rad_s, c.omega_rad_s);
+#endif
+    return m;
   };
-  const vsv_controller_config_t cc = controller_config();
-  vsv_meas_t m = decoded(k_act);
-  ASSERT_EQ(vsv_controller_init(&cc, &ref, m.y_m), VSV_OK);
-  ASSERT_EQ(vsv_controller_set_demand(&cc, &ref, 0.12f), VSV_OK);
-  ASSERT_EQ(vsv_controller_step(&cc, &ref, &m, &ref_out), VSV_OK);
-  EXPECT_EQ(first.u_v, ref_out.u_v);
+  // The demand as the node decodes it.
+  Peers pd;
+  const vsv_can_frame_t df = pd.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.12f);
+  vsv_codec_dmd_raw_t dr{};
+  ASSERT_EQ(vsv_codec_decode_dmd_raw(&df, &dr), VSV_OK);
+  const vsv_node_pos_t demand = vsv_node_ctl_demand(dr.demand_raw);
+  const vsv_node_ctl_config_t cc = to_ctl(controller_config());
+  vsv_node_ctl_meas_t m = decoded(k_act);
+  ASSERT_EQ(vsv_node_ctl_init(&cc, &ref, vsv_node_ctl_meas_y(&m)), VSV_OK);
+  ASSERT_EQ(vsv_node_ctl_set_demand(&cc, &ref, demand), VSV_OK);
+  ASSERT_EQ(vsv_node_ctl_step(&cc, &ref, &m, &ref_out), VSV_OK);
+  EXPECT_EQ(first.u_v, vsv_node_ctl_u(&ref_out));
   int nonzero = 0;
   for (int i = 0; i < 300; ++i) {
     const int k = r.k;
     if (i % 10 == 0) r.feed(r.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.12f));  // FADEC repeats
     const vsv_node_output_t out = r.step();
     m = decoded(k);
-    ASSERT_EQ(vsv_controller_step(&cc, &ref, &m, &ref_out), VSV_OK);
+    ASSERT_EQ(vsv_node_ctl_step(&cc, &ref, &m, &ref_out), VSV_OK);
     ASSERT_EQ(out.mode, VSV_NODE_MODE_ACTIVE) << i;
     ASSERT_EQ(out.ran_law, 1u);
-    EXPECT_EQ(out.u_v, ref_out.u_v) << i;           // bit-identical
-    EXPECT_EQ(out.ctrl.yd_m, ref_out.yd_m) << i;
+    EXPECT_EQ(out.u_v, vsv_node_ctl_u(&ref_out)) << i;  // bit-identical
+    EXPECT_EQ(yd_of(out.ctrl), yd_of(ref_out)) << i;
     const vsv_codec_cmd_t c = decode_cmd(out);
     EXPECT_EQ(c.tick, uint16_t(k)) << "command answers the sensor tick";
     EXPECT_EQ(c.drive_enable, 1u);
-    EXPECT_NEAR(c.u_v, ref_out.u_v, 1e-4f + std::fabs(ref_out.u_v) * 1e-6f);
-    nonzero += (std::fabs(out.u_v) > 1e-3f);
+    const double u_ref = volts(vsv_node_ctl_u(&ref_out));
+    EXPECT_NEAR(c.u_v, u_ref, 1e-4 + std::fabs(u_ref) * 1e-6);
+    nonzero += (std::fabs(volts(out.u_v)) > 1e-3);
   }
   EXPECT_GT(nonzero, 100) << "the law produced a real command";
 }
@@ -179,19 +228,19 @@ TEST(Node, FramesInCommandOutBitIdenticalToDirectController) {
 TEST(Node, DemandFrameMovesTheReferenceAndRepeatsDoNotReplan) {
   Rig r(node_config(5, 0));
   r.activate(0.1f);
-  float yd = 0.0f;
-  for (int i = 0; i < 300; ++i) yd = r.step().ctrl.yd_m;
-  EXPECT_NEAR(yd, 0.1f, 1e-6f);
+  double yd = 0.0;
+  for (int i = 0; i < 300; ++i) yd = meters(yd_of(r.step().ctrl));
+  EXPECT_NEAR(yd, 0.1, 1e-6);
   // New demand 0.11: the reference rises monotonically to it (rise time 0.2 s = 200 ticks);
   // the FADEC repeats the frame every 10 ticks.
-  float prev = yd;
+  double prev = yd;
   for (int i = 0; i < 400; ++i) {
     if (i % 10 == 0) r.feed(r.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.11f));
-    yd = r.step().ctrl.yd_m;
-    EXPECT_GE(yd, prev - 1e-7f) << i;
+    yd = meters(yd_of(r.step().ctrl));
+    EXPECT_GE(yd, prev - 1e-7) << i;
     prev = yd;
   }
-  EXPECT_NEAR(yd, 0.11f, 2e-7f);
+  EXPECT_NEAR(yd, 0.11, 2e-7);
 }
 
 TEST(Node, RepeatedUnchangedDemandEqualsSingleDemand) {
@@ -210,16 +259,16 @@ TEST(Node, RepeatedUnchangedDemandEqualsSingleDemand) {
   Rig c(node_config());
   c.activate(0.1f);
   c.feed(c.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.105f));
-  float y0 = c.step().ctrl.yd_m;
+  const vsv_node_pos_t y0 = yd_of(c.step().ctrl);
   for (int i = 0; i < 9; ++i) c.step();
   c.feed(c.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.105f));
-  float y1 = c.step().ctrl.yd_m;
+  const vsv_node_pos_t y1 = yd_of(c.step().ctrl);
   Rig d(node_config());
   d.activate(0.1f);
   d.feed(d.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.105f));
-  EXPECT_EQ(d.step().ctrl.yd_m, y0);
+  EXPECT_EQ(yd_of(d.step().ctrl), y0);
   for (int i = 0; i < 9; ++i) d.step();
-  EXPECT_EQ(d.step().ctrl.yd_m, y1) << "a repeated demand must not re-plan";
+  EXPECT_EQ(yd_of(d.step().ctrl), y1) << "a repeated demand must not re-plan";
 }
 
 // The timeout rule, for several ways of losing the sensor set.
@@ -286,7 +335,7 @@ TEST_P(NodeTimeout, HoldsLastCommandNTicksThenFailsSafe) {
     good = r.tick();
   }
   ASSERT_EQ(good.mode, VSV_NODE_MODE_ACTIVE);
-  ASSERT_NE(good.u_v, 0.0f);
+  ASSERT_NE(volts(good.u_v), 0.0);
   for (int i = 1; i <= n + 1; ++i) {
     lose_one_tick(r, how, last);
     const vsv_node_output_t out = r.tick();
@@ -301,7 +350,7 @@ TEST_P(NodeTimeout, HoldsLastCommandNTicksThenFailsSafe) {
       EXPECT_FALSE(out.status & VSV_NODE_ST_FAILSAFE);
     } else {
       EXPECT_EQ(out.mode, VSV_NODE_MODE_FAILSAFE) << "at tick N+1";
-      EXPECT_EQ(out.u_v, 0.0f);
+      EXPECT_EQ(volts(out.u_v), 0.0);
       EXPECT_EQ(c.u_v, 0.0f);
       EXPECT_EQ(c.drive_enable, 0u);
       EXPECT_TRUE(out.status & VSV_NODE_ST_FAILSAFE);
@@ -426,8 +475,9 @@ TEST(Node, ActivationNeedsASensorSetAndAValidDemand) {
   EXPECT_EQ(r.step(false).mode, VSV_NODE_MODE_INIT) << "no sensors yet";
   EXPECT_EQ(r.step().mode, VSV_NODE_MODE_ACTIVE);
   // A demand outside the reference range is refused by the decoder/controller: stays INIT.
-  vsv_node_config_t cfg = node_config();
-  cfg.ctrl.ref.y_max_m = 0.2f;
+  vsv_controller_config_t cc = controller_config();
+  cc.ref.y_max_m = 0.2f;
+  vsv_node_config_t cfg = node_config(5, 50, 10, cc);
   Rig q(cfg);
   q.feed(q.peers.dmd(VSV_CODEC_MODE_REQ_ACTIVE, 0.25f));
   const vsv_node_output_t out = q.step();
@@ -447,7 +497,7 @@ TEST(Node, HandTypedDemandFrameIsHonoured) {
   EXPECT_EQ(r.st.last_e2e, VSV_E2E_INITIAL);
   const vsv_node_output_t out = r.step();
   EXPECT_EQ(out.mode, VSV_NODE_MODE_ACTIVE);
-  EXPECT_FLOAT_EQ(r.st.demand_m, 0.1f);
+  EXPECT_NEAR(meters(r.st.demand_m), 0.1, 1e-8);
 }
 
 TEST(Node, IgnoresFramesItDoesNotConsume) {
@@ -542,13 +592,25 @@ TEST(Node, ConfigErrorsNameTheField) {
   cfg = node_config();
   cfg.sensor_timeout_ticks = 5000;
   EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_NODE_F_SENSOR_TIMEOUT);
-  cfg = node_config();
-  cfg.ctrl.u_max_v = 400.0f;
+  vsv_controller_config_t cc = controller_config();
+  cc.u_max_v = 400.0f;
+  cfg = node_config(5, 50, 10, cc);
   EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME);
+  cc.u_max_v = 300.0f;  // the frame's limit itself is accepted
+  cfg = node_config(5, 50, 10, cc);
+  EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_OK);
+#if VSV_NODE_FIXED
+  cfg.ctrl.u_max = 0;  // named by the controller's check
+  EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_CTRL_F_UMAX);
+  EXPECT_STREQ(vsv_node_config_field_name(VSV_E_CONFIG_BASE - VSV_CTRL_F_UMAX), "ctrl.u_max");
+  cfg = node_config();
+  cfg.ctrl.ref.n_rise = 0;  // the controller's own check (rise time of 0 ticks)
+#else
   cfg.ctrl.u_max_v = NAN;  // named by the controller's check
   EXPECT_EQ(vsv_node_init(&cfg, &st), VSV_E_CONFIG_BASE - VSV_CTRL_F_UMAX);
   cfg = node_config();
   cfg.ctrl.ref.rise_time_s = -1.0f;  // the controller's own check
+#endif
   const int32_t rc = vsv_node_init(&cfg, &st);
   EXPECT_EQ(rc, VSV_E_CONFIG_BASE - VSV_REF_F_RISE);
   EXPECT_STRNE(vsv_node_config_field_name(rc), "");

@@ -155,13 +155,12 @@ if(TARGET vsv_law_q_convert)
   target_link_libraries(vsv_bench_q_host PRIVATE vsv_law_q_convert vsv_fw_headers)
   vsv_firmware_flags(vsv_bench_q_host)
 
-  # node level: the float bench (law + node paths) on the fixed-point adapter, host vs M0+
-  if(TARGET vsv_node)
-    add_executable(vsv_bench_nq_host vsv_bench_host.c ${port}/bench/vsv_bench.c
-                   ${port}/g0b1/vsv_controller_on_q.c)
+  # node level: the bench's node path on the fixed-point node binding (vsv_node_q), host vs M0+
+  if(TARGET vsv_node_q)
+    add_executable(vsv_bench_nq_host vsv_bench_host.c ${port}/bench/vsv_bench.c)
     target_include_directories(vsv_bench_nq_host PRIVATE ${q_incs})
     target_compile_definitions(vsv_bench_nq_host PRIVATE VSV_APP_NODE=1)
-    target_link_libraries(vsv_bench_nq_host PRIVATE vsv_node vsv_law_q vsv_fw_headers)
+    target_link_libraries(vsv_bench_nq_host PRIVATE vsv_node_q vsv_fw_headers)
     vsv_firmware_flags(vsv_bench_nq_host)
     add_test(NAME cross_replay_nq_cortex-m0plus
              COMMAND ${py} ${src}/tools/mcu/replay_check.py ${src}/build/cortex-m0plus --fixed-node

@@ -104,8 +104,9 @@ def main(argv=None) -> int:
                     help="the fixed-point controller (vsv_law_q): vsv_bench_q_<part>.elf vs the host "
                          "vsv_bench_q_host; laws rc,smc,hti, law path")
     ap.add_argument("--fixed-node", action="store_true",
-                    help="the float bench (law + node paths) on the fixed-point adapter of the M0+ "
-                         "node image: vsv_bench_nq_<part>.elf vs the host vsv_bench_nq_host; law rc")
+                    help="the node path of the M0+ fixed node image (node logic on the fixed-point "
+                         "binding, vsv_node_q): vsv_bench_nq_<part>.elf vs the host vsv_bench_nq_host; "
+                         "laws rc,smc,hti")
     a = ap.parse_args(argv)
     if a.fixed:
         return main_fixed(a)
@@ -116,9 +117,16 @@ def main(argv=None) -> int:
             if not qi.get("bench_nq_elf"):
                 raise BuildError(f"{a.build_dir}: no vsv_bench_nq image (vsv_node missing from the build)")
             info["bench_elf"] = qi["bench_nq_elf"]
-            info["app"] = "node on vsv_law_q (g0b1/vsv_controller_on_q.c)"
+            info["app"] = "node on the fixed-point binding (vsv_node_q + vsv_law_q)"
             if a.laws == "rc,rc-literal,smc,hti":
-                a.laws = "rc"
+                a.laws = "rc,smc,hti"
+            if a.paths == "law,node":
+                a.paths = "node"
+            if "law" in a.paths.split(","):
+                raise BuildError("--fixed-node: the fixed node bench has the node path only "
+                                 "(the fixed law path is --fixed)")
+            if "rc-literal" in a.laws.split(","):
+                raise BuildError("--fixed-node: rc-literal has no fixed-point twin")
         if not info["bench_elf"]:
             raise BuildError(f"{a.build_dir}: no bench image (vsv_law missing from the build)")
         if not Path(a.host).is_file():

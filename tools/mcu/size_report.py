@@ -23,6 +23,13 @@ The fixed-point images of an M0+ build (vsv_mcu_build_q.json: the node image on 
 vsv_fw_q_<part>.elf and its benches) are reported too; the node image's budget is enforced with
 --check-fixed (not by default while it is over budget: docs/mcu.md says why).
 
+No floating point in the fixed-point images (vsv_fw_q_<part>.elf, vsv_bench_q_<part>.elf): the
+link map (<image>.map) must list no soft-float or libm archive member (libgcc's *sf*/*df*,
+fix*/float* objects, anything from libm) and the image must define no soft-float routine
+(__aeabi_f*/__aeabi_d*, __addsf3 & co.). A finding is a problem of the image: --check fails on it
+whether or not the budget is enforced. (vsv_bench_nq_<part>.elf is exempt: its bench encodes
+the sensor frames with the float peer codec, outside the node.)
+
 Per-function frames come from the compiler's -fstack-usage files (.su) where they exist, else
 (libgcc, newlib) from the push / vpush / sub sp instructions of the function's disassembly
 (marked "asm"). The call graph comes from the disassembly of the linked image (bl, and b/b.w to
@@ -52,6 +59,35 @@ HEAP_SYMBOLS = ("malloc", "_malloc_r", "free", "_free_r", "calloc", "realloc", "
 
 class ReportError(Exception):
     pass
+
+
+SOFT_FLOAT_SYMBOL = re.compile(
+    r"^__aeabi_(f|d|[ul]?i2[fd]|[ul]2[fd])|^__(add|sub|mul|div|neg|eq|ne|lt|le|gt|ge|unord|cmp)[sd]f[23]$"
+    r"|^__(fix|fixuns)[sd]f[sd]i$|^__float(un)?[sd]i[sd]f$|^__extendsfdf2$|^__truncdfsf2$")
+SOFT_FLOAT_MEMBER = re.compile(r"lib(gcc|m)\.a\((?P<m>[^)]*)\)")
+
+
+def float_findings(elf_path: str, elf: Elf32) -> list[str]:
+    """Soft-float code in an image: archive members of libgcc / libm loaded by the link (its
+    .map, section "Archive member included ...") and soft-float routines defined in it."""
+    found = []
+    m = Path(elf_path).with_suffix(".map")
+    if not m.is_file():
+        raise ReportError(f"{m} not found: the float check of a fixed-point image needs the link map")
+    text = m.read_text(errors="replace")
+    head = text.split("Discarded input sections")[0]
+    members = set()
+    for mm in SOFT_FLOAT_MEMBER.finditer(head):
+        name = mm.group("m")
+        lib = mm.group(1)
+        if lib == "m" or re.search(r"(sf|df)\d?\.o$|^(_arm_)?(fix|float)|_(sf|df)", name):
+            members.add(f"lib{lib}.a({name})")
+    if members:
+        found.append("soft-float/libm archive members in the link map: " + ", ".join(sorted(members)))
+    syms = sorted(s.name for s in elf.symbols.values() if s.shndx != 0 and SOFT_FLOAT_SYMBOL.search(s.name))
+    if syms:
+        found.append("soft-float routines in the image: " + ", ".join(syms))
+    return found
 
 
 def section_sizes(elf: str) -> dict[str, int]:
@@ -300,6 +336,9 @@ def fixed_images(bd: str, info: dict, enforce: bool) -> list[dict]:
         r = report_image(elf, Path(bd), info["core"])
         r["app"] = info["app"] if key != "bench_q_elf" else "law"
         r["law_kind"] = "fixed"
+        if key != "bench_nq_elf":
+            r["float_free_checked"] = True
+            r["problems"] += float_findings(elf, Elf32(elf))
         r["budgeted"] = key == "fw_q_elf"
         r["enforced"] = r["budgeted"] and enforce
         r["enforcement_pending"] = r["budgeted"] and not enforce
@@ -354,6 +393,9 @@ def main(argv=None) -> int:
                     verdict = f"over ({'; '.join(over)}), not enforced yet (--check-fixed enforces it)"
             if over and (r["enforced"] or r["problems"]):
                 failed.append(r["image"])
+        elif r["problems"]:
+            verdict = "FAIL: " + "; ".join(r["problems"])
+            failed.append(r["image"])
         print(f"{r['image']:<22}{r['core']:<15}{r['law_kind']:<7}{r['app']:<9}{r['flash_bytes']:>9}{r['data_bytes']:>8}"
               f"{r['bss_bytes']:>7}{r['main_stack_bytes']:>9}{r['tick_stack_bytes']:>9}"
               f"{r['isr_stack_bytes']:>8}{r['exception_frame_bytes']:>7}{r['ram_bytes']:>7}  {verdict}")
@@ -366,6 +408,10 @@ def main(argv=None) -> int:
             print(f"{r['image']}: worst ISR ({r['isr_stack_bytes']} B): {' -> '.join(r['isr_path'])}")
             if r["frames_from_disassembly"]:
                 print(f"{r['image']}: frames from disassembly (no .su): {', '.join(r['frames_from_disassembly'])}")
+    for r in rows:
+        if r.get("float_free_checked") and not r["problems"]:
+            print(f"{r['image']}: no floating point (no soft-float or libm member in the link map, "
+                  f"no soft-float routine)")
     if any(r["app"] == "standin" for r in rows):
         print("NOTE: app 'standin' = the port's stand-in node logic (vsv_node not built yet)")
     if a.json:

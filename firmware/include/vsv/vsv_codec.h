@@ -101,6 +101,17 @@ extern "C" {
 #define VSV_CODEC_PRESS_MAX_PA 50e6f
 #define VSV_CODEC_PRESS_LSB_PA 1000.0f
 
+/* Raw limits (= DBC [min|max] / scale) and LSBs per unit (= 1 / scale) of the signals the
+ * node converts itself (raw DBC integer <-> float or Q, at tick time). */
+#define VSV_CODEC_POS_RAW_MAX 15000000
+#define VSV_CODEC_POS_PER_M 5e7f /* exact in float */
+#define VSV_CODEC_FORCE_RAW_MAX 8000000
+#define VSV_CODEC_FORCE_PER_N 100.0f
+#define VSV_CODEC_SPEED_RAW_MAX 8000000
+#define VSV_CODEC_SPEED_PER_RAD_S 1e4f
+#define VSV_CODEC_VOLT_RAW_MAX 3000000
+#define VSV_CODEC_VOLT_PER_V 1e4f
+
 /** FADEC mode request (FADEC_DMD.ModeRequest). */
 #define VSV_CODEC_MODE_REQ_STANDBY 0u /**< drive off; also clears a latched FAILSAFE */
 #define VSV_CODEC_MODE_REQ_ACTIVE 1u  /**< closed-loop position control */
@@ -213,6 +224,66 @@ int32_t vsv_codec_rx_sensor(uint32_t sensor, uint8_t max_delta_counter, vsv_e2e_
  *  value as vsv_codec_encode_cmd (checked by tests/codec at every signal's limits). */
 int32_t vsv_codec_encode_cmd_fast(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
                                   vsv_can_frame_t *out);
+
+/* ---- Controller role, raw values (no float: the fixed-point node) ---------------------- */
+/** One sensor frame's content as the DBC's raw integer (range-checked) + Tick, SensorFault. */
+typedef struct {
+  int32_t raw;          /**< Position 0..15e6 (20 nm), Force / Speed +-8e6 (0.01 N, 1e-4 rad/s) */
+  uint16_t tick;
+  uint8_t sensor_fault;
+} vsv_codec_sensor_raw_t;
+
+/** vsv_codec_rx_sensor without the float conversion: the same checks, results, rx update and
+ *  return codes; *out holds the raw value (range-checked against the DBC). Integer only. */
+int32_t vsv_codec_rx_sensor_raw(uint32_t sensor, uint8_t max_delta_counter, vsv_e2e_rx_t *rx,
+                                const vsv_can_frame_t *frame, int32_t *e2e_status,
+                                vsv_codec_sensor_raw_t *out);
+
+/** FADEC_DMD content as raw integers. */
+typedef struct {
+  uint8_t mode_request; /**< VSV_CODEC_MODE_REQ_* */
+  int32_t demand_raw;   /**< PosDemand raw, 0..15e6 (20 nm/LSB) */
+} vsv_codec_dmd_raw_t;
+
+/** vsv_codec_decode_dmd to raw integers: the same id/dlc/range checks and return codes
+ *  (bytes read directly, no generated unpack, no float); *out written only on VSV_OK. */
+int32_t vsv_codec_decode_dmd_raw(const vsv_can_frame_t *frame, vsv_codec_dmd_raw_t *out);
+
+/** Raw -> float, the expressions of the generic decoders (bit-identical to them). Macros, not
+ *  functions: a float-free build (-mgeneral-regs-only, the fixed-point node) includes this
+ *  header too. */
+#define VSV_CODEC_POS_M(raw) ((float)(raw) / VSV_CODEC_POS_PER_M)
+#define VSV_CODEC_FORCE_N(raw) ((float)(raw) / VSV_CODEC_FORCE_PER_N)
+#define VSV_CODEC_SPEED_RAD_S(raw) ((float)(raw) / VSV_CODEC_SPEED_PER_RAD_S)
+
+/* Raw -> Q-format of the fixed-point controller (vsv_q_scaling.h), integer arithmetic only,
+ * EXACT: the result is the correctly rounded value raw * LSB * 2^frac (no ties can occur: each
+ * scale is 2^a / D with D odd), for every raw in the DBC range (tests/codec checks all of
+ * them). Outside the DBC range the result is unspecified (callers range-check first, as
+ * vsv_codec_rx_sensor_raw does). One 64-bit multiply (position: two), no division. */
+/** Position / demand: raw 20 nm -> Q0.31 m (x 2^24 / 5^8). raw in 0..15e6. */
+int32_t vsv_codec_pos_q31(int32_t raw);
+/** Force: raw 0.01 N -> Q19.12 N (x 2^10 / 25). raw in +-8e6. */
+int32_t vsv_codec_force_q12(int32_t raw);
+/** Speed: raw 1e-4 rad/s -> Q12.19 rad/s (x 2^15 / 625). raw in +-8e6. */
+int32_t vsv_codec_speed_q19(int32_t raw);
+/** Voltage Q14.17 V -> raw 0.1 mV (x 625 / 2^13), rounded half away from zero (as
+ *  vsv_codec_encode_cmd rounds), exact; |u| above 300 V saturates to +-3e6 and sets *sat = 1
+ *  (*sat is not cleared otherwise). */
+int32_t vsv_codec_volt_raw_from_q17(int32_t u_q17, uint8_t *sat);
+
+/** VSV_CMD with the voltage in Q14.17 (the fixed-point node). */
+typedef struct {
+  uint16_t tick;
+  uint8_t drive_enable; /**< encode: nonzero -> 1 */
+  int32_t u_q17;        /**< motor voltage, Q14.17 V; outside +-300 V saturates */
+} vsv_codec_cmd_q_t;
+
+/** VSV_CMD from Q14.17, bytes written directly, no float: the frame vsv_codec_encode_cmd
+ *  writes for the voltage u_q17 * 2^-17 V rounded to 0.1 mV (half away from zero); returns
+ *  VSV_OK, VSV_CODEC_E_SATURATED (frame written), VSV_E_NULL, VSV_E_RANGE (bad counter). */
+int32_t vsv_codec_encode_cmd_q(const vsv_codec_cmd_q_t *in, vsv_e2e_tx_t *tx,
+                               vsv_can_frame_t *out);
 
 /* ---- Peer role (harness, tests) --------------------------------------------------------- */
 int32_t vsv_codec_encode_pos(const vsv_codec_pos_t *in, vsv_e2e_tx_t *tx, vsv_can_frame_t *out);

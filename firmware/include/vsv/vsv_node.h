@@ -90,8 +90,8 @@
 #include "vsv/vsv_can_frame.h"
 #include "vsv/vsv_codec.h"
 #include "vsv/vsv_common.h"
-#include "vsv/vsv_controller.h"
 #include "vsv/vsv_e2e.h"
+#include "vsv/vsv_node_ctl.h" /* the controller binding: float (default) or VSV_NODE_FIXED */
 
 #ifdef __cplusplus
 extern "C" {
@@ -141,7 +141,8 @@ enum {
 
 /** Node configuration (const, caller-owned). */
 typedef struct {
-  vsv_controller_config_t ctrl;   /**< the controller (vsv_controller.h) */
+  vsv_node_ctl_config_t ctrl;     /**< the controller of the binding (vsv_node_ctl.h):
+                                       vsv_controller_config_t or vsv_controller_q_config_t */
   uint16_t sensor_timeout_ticks;  /**< N: held ticks before FAILSAFE, 0..1000 */
   uint16_t fadec_timeout_ticks;   /**< M: silent ticks before FAILSAFE, 0 (off)..60000 */
   uint8_t status_period_ticks;    /**< VSV_STATUS period [ticks], 1..255 */
@@ -162,7 +163,7 @@ enum { VSV_NODE_SENSOR_POS = 0, VSV_NODE_SENSOR_FORCE = 1, VSV_NODE_SENSOR_SPEED
 
 /** Latest accepted frame of one sensor. */
 typedef struct {
-  float value;      /**< y_m, force_n or omega_rad_s */
+  int32_t raw;      /**< the DBC raw value (range-checked); converted when the set is taken */
   uint16_t tick;    /**< its Tick */
   uint8_t fresh;    /**< 1: accepted since the last consumed set */
   uint8_t fault;    /**< its SensorFault */
@@ -178,15 +179,16 @@ typedef struct {
 
 /** Node state (caller-owned; initialise with vsv_node_init). Only the node writes it. */
 typedef struct {
-  vsv_controller_state_t ctrl;
+  vsv_node_ctl_state_t ctrl;                     /**< the binding's controller state */
   vsv_e2e_rx_config_t rx_cfg[VSV_NODE_RX_COUNT]; /**< E2E receivers: set by init */
   vsv_e2e_rx_t rx[VSV_NODE_RX_COUNT];            /**< E2E receiver states */
   vsv_e2e_tx_t tx_cmd;
   vsv_e2e_tx_t tx_status;
   vsv_node_sample_t sample[VSV_NODE_SENSOR_COUNT];
-  float demand_m;            /**< last demand received from the FADEC [m] */
-  float demand_applied_m;    /**< demand last accepted by the controller [m] */
-  float u_last_v;            /**< voltage of the last command sent [V] */
+  vsv_node_pos_t demand_m;         /**< last demand received from the FADEC (float m or
+                                        Q0.31 m: vsv_node_pos_t) */
+  vsv_node_pos_t demand_applied_m; /**< demand last accepted by the controller */
+  vsv_node_volt_t u_last_v;        /**< voltage of the last command sent (float V or Q14.17) */
   uint32_t ctrl_status_acc;  /**< controller status bits since the last VSV_STATUS */
   uint32_t events;           /**< node EVENT bits since the last VSV_STATUS */
   uint32_t failsafe_cause;   /**< SENSOR_TIMEOUT / FADEC_TIMEOUT / CTRL_ERROR while FAILSAFE */
@@ -216,9 +218,10 @@ typedef struct {
   uint8_t drive_enable;      /**< the command's DriveEnable */
   uint8_t ran_law;           /**< 1: vsv_controller_step ran this tick (ctrl is valid) */
   uint16_t tick;             /**< the command's Tick */
-  float u_v;                 /**< the command's voltage [V] (before 0.1 mV quantisation) */
+  vsv_node_volt_t u_v;       /**< the command's voltage (float V, or Q14.17 V in the fixed
+                                  binding) before the 0.1 mV quantisation of VSV_CMD */
   uint32_t status;           /**< status word of this tick (as VSV_STATUS would send it) */
-  vsv_controller_out_t ctrl; /**< the controller's output (reference, estimate) if ran_law;
+  vsv_node_ctl_out_t ctrl;   /**< the controller's output (reference, estimate) if ran_law;
                                   all zero otherwise */
 } vsv_node_output_t;
 

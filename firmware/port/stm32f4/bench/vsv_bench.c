@@ -4,6 +4,10 @@
  *
  * Law path: the real controller (firmware/law, vsv_controller_*).
  * Node path: the real node (firmware/node) when the build has it, driven like the SIL drives it.
+ * With the fixed-point node binding (vsv_node_q, VSV_NODE_FIXED=1: vsv_bench_nq_<part>.elf and
+ * vsv_bench_nq_host) only the node path exists (the fixed law path is bench/vsv_bench_q.h);
+ * the node's config is the generated Q table of `law` (g0b1/vsv_mcu_q_config.h) and
+ * vsv_bench_out_t.u_v carries the Q14.17 voltage's bits, .ctrl the vsv_controller_q_out_t.
  */
 #include "vsv_bench.h"
 
@@ -14,6 +18,12 @@
 #include "vsv/vsv_node.h"
 #endif
 #include "vsv_mcu_config.h"
+#if defined(VSV_NODE_FIXED) && VSV_NODE_FIXED
+#include "vsv_mcu_q_config.h"
+#define BENCH_FIXED 1
+#else
+#define BENCH_FIXED 0
+#endif
 
 int32_t vsv_bench_config(uint32_t law, vsv_controller_config_t *cfg) {
   static const vsv_controller_config_t base = VSV_MCU_CTRL_CONFIG_INIT(VSV_LAW_RC);
@@ -32,6 +42,7 @@ int32_t vsv_bench_config(uint32_t law, vsv_controller_config_t *cfg) {
 }
 
 /* ---------------------------------------------------------------- law path ------------ */
+#if !BENCH_FIXED
 /* compile-time check (C99): vsv_bench_out_t.ctrl holds a vsv_controller_out_t */
 typedef char vsv_bench_ctrl_fits[(sizeof(vsv_controller_out_t) <=
                                   sizeof(((vsv_bench_out_t *)0)->ctrl)) ? 1 : -1];
@@ -79,8 +90,25 @@ int32_t vsv_bench_law_step(const vsv_bench_in_t *in, vsv_bench_out_t *out) {
   return out->rc;
 }
 
+#else /* the fixed node bench has no float law */
+int32_t vsv_bench_law_init(uint32_t law, const vsv_bench_in_t *first) {
+  (void)law;
+  (void)first;
+  return VSV_E_STATE;
+}
+int32_t vsv_bench_law_step(const vsv_bench_in_t *in, vsv_bench_out_t *out) {
+  (void)in;
+  memset(out, 0, sizeof *out);
+  out->rc = VSV_E_STATE;
+  return out->rc;
+}
+#endif
+
 /* ---------------------------------------------------------------- node path ----------- */
 #ifdef VSV_APP_NODE
+typedef char vsv_bench_node_ctrl_fits[(sizeof(vsv_node_ctl_out_t) <=
+                                       sizeof(((vsv_bench_out_t *)0)->ctrl) &&
+                                       sizeof(vsv_node_volt_t) == sizeof(float)) ? 1 : -1];
 /* The real node, driven like the SIL drives it: the plant's sensor frames of tick k (and every
  * 10th tick the FADEC's demand, mode request ACTIVE) are encoded here, outside the count;
  * vsv_bench_node_run hands them to vsv_node_on_frame and runs vsv_node_tick. */
@@ -97,9 +125,20 @@ int32_t vsv_bench_node_init(uint32_t law) {
   }
   memset(&g_ncfg, 0, sizeof g_ncfg);
   int32_t rc = vsv_node_config_defaults(&g_ncfg);
+#if BENCH_FIXED
+  if (rc == VSV_OK) {
+    const vsv_controller_q_config_t *q = vsv_mcu_q_config(law);
+    if (q != NULL) {
+      g_ncfg.ctrl = *q;
+    } else {
+      rc = VSV_E_RANGE; /* no fixed-point twin (RC-literal) */
+    }
+  }
+#else
   if (rc == VSV_OK) {
     rc = vsv_bench_config(law, &g_ncfg.ctrl);
   }
+#endif
   if (rc == VSV_OK) {
     rc = vsv_node_init(&g_ncfg, &g_nst);
   }
@@ -147,7 +186,8 @@ int32_t vsv_bench_node_run(vsv_bench_out_t *out) {
   memset(&o, 0, sizeof o);
   out->rc = vsv_node_tick(&g_ncfg, &g_nst, &o);
   out->status = o.status;
-  out->u_v = o.u_v;
+  /* the command voltage's bits: float V, or Q14.17 in the fixed binding (same 4 bytes) */
+  memcpy(&out->u_v, &o.u_v, sizeof out->u_v);
   memcpy(out->ctrl, &o.ctrl, sizeof o.ctrl);
   out->n_tx = o.count;
   for (uint32_t i = 0u; i < o.count && i < VSV_BENCH_MAX_TX; ++i) {

@@ -1,10 +1,11 @@
 # Fixed-point (vsv_law_q) images of the STM32G0B1 (Cortex-M0+), included by
 # firmware/port/stm32f4/CMakeLists.txt when part = g0b1 (issue 4: the M0+ runs the fixed law).
 #
-#   vsv_fw_q_g0b1.elf      the NODE image on the fixed law (node logic + g0b1/vsv_controller_on_q.c
-#                          + vsv_law_q): budgets enforced by tools/mcu/size_report.py
-#   vsv_bench_nq_g0b1.elf  bench/vsv_bench.c (law + node paths) on the same adapter: node-level
-#                          replay and node-tick count of the fixed image (RC, the image's law)
+#   vsv_fw_q_g0b1.elf      the NODE image on the fixed law: the node logic compiled for the
+#                          fixed-point binding (vsv_node_q, vsv/vsv_node_ctl.h) + vsv_law_q, no
+#                          floating point at all: budgets enforced by tools/mcu/size_report.py
+#   vsv_bench_nq_g0b1.elf  bench/vsv_bench.c (node path) on vsv_node_q: node-level replay and
+#                          node-tick count of the fixed image (RC, SMC, HTI tables)
 #   vsv_bench_q_g0b1.elf   the fixed controller (vsv_law_q) + bench entry points
 #                          (bench/vsv_bench_q.h), no float law, no float code: read by
 #                          tools/mcu/{replay_check,count_instructions}.py --fixed
@@ -23,22 +24,22 @@ vsv_mcu_image(vsv_bench_q_${part}
     KEEP vsv_bench_q_law_init vsv_bench_q_law_step)
 target_include_directories(vsv_bench_q_${part} PRIVATE bench g0b1)
 
-# The node image on the fixed law: the unchanged node logic (firmware/node) + the float-API
-# adapter g0b1/vsv_controller_on_q.c over vsv_law_q (no firmware/law code is linked: the
-# adapter defines every controller symbol the node uses).
+# The node image on the fixed law: the node logic compiled for the fixed-point controller
+# binding (vsv_node_q exports VSV_NODE_FIXED=1: vsv_app_node.c takes the generated Q table as
+# the node config; no firmware/law code, no float).
 set(fw_q_elf "")
 set(bench_nq_elf "")
-if(TARGET vsv_node)
+if(TARGET vsv_node_q)
   vsv_mcu_image(vsv_fw_q_${part}
-      SOURCES common/vsv_main.c common/vsv_app_node.c g0b1/vsv_controller_on_q.c
-      LIBS vsv_node vsv_law_q)
+      SOURCES common/vsv_main.c common/vsv_app_node.c
+      LIBS vsv_node_q)
   target_include_directories(vsv_fw_q_${part} PRIVATE g0b1)
   set(fw_q_elf "${CMAKE_CURRENT_BINARY_DIR}/vsv_fw_q_${part}.elf")
-  # The float bench's sources (bench/vsv_bench.c: law and node paths through the float API)
-  # on the same adapter: node-level "SIL = MCU" and the whole node tick of the fixed image.
+  # The bench's node path on vsv_node_q: node-level "SIL = MCU" and the whole node tick of the
+  # fixed image (the frames are encoded by the bench's float peer codec, outside the count).
   vsv_mcu_image(vsv_bench_nq_${part}
-      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c g0b1/vsv_controller_on_q.c
-      LIBS vsv_node vsv_law_q
+      SOURCES bench/vsv_bench_main.c bench/vsv_bench.c
+      LIBS vsv_node_q
       KEEP vsv_bench_law_init vsv_bench_law_step vsv_bench_node_init vsv_bench_node_prepare
            vsv_bench_node_run)
   target_include_directories(vsv_bench_nq_${part} PRIVATE bench g0b1)
