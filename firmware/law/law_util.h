@@ -13,6 +13,16 @@
 #define VSV_CFG_ERR(field) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(field))
 #define VSV_LAW_PI 3.14159265358979f
 
+/* Branch-layout hints for the per-tick paths (the common case falls through); no effect on
+ * results. */
+#if defined(__GNUC__)
+#define VSV_LIKELY(c) __builtin_expect(!!(c), 1)
+#define VSV_UNLIKELY(c) __builtin_expect(!!(c), 0)
+#else
+#define VSV_LIKELY(c) (c)
+#define VSV_UNLIKELY(c) (c)
+#endif
+
 static inline int vsv_finite(float x) { return isfinite(x) ? 1 : 0; }
 static inline int vsv_positive(float x) { return (isfinite(x) && x > 0.0f) ? 1 : 0; }
 static inline int vsv_nonneg(float x) { return (isfinite(x) && x >= 0.0f) ? 1 : 0; }

@@ -62,22 +62,26 @@ VSV_RC_INLINE float vsv_rc_sin_inl(float x) {
 }
 
 /** Sign-or-sine of the boundary layer, exactly as vsv_rc_boundary: BL(mu, rho, eps) =
- *  -rho * vsv_rc_bl_shape_exact(mu, eps, ...) bit for bit (-(rho s) == (-rho) s, and the caller
+ *  -rho * vsv_rc_bl_shape_exact(mu, eps, .) bit for bit (-(rho s) == (-rho) s, and the caller
  *  subtracts rho s: a + (-b) == a - b in IEEE-754). Inside the layer (|mu| <= eps, and NaN as in
- *  vsv_rc_boundary) it returns sin(pi mu / 2 eps) (clamped argument) and stores the unclamped
- *  argument in *x; outside it returns sign(mu), stores 0 in *x and clears *all_in. */
-float vsv_rc_bl_shape_exact(float mu, float eps, float *x, uint32_t *all_in);
+ *  vsv_rc_boundary) it returns sin(pi mu / 2 eps) (clamped argument); outside it returns
+ *  sign(mu) and clears *all_in. */
+VSV_RC_INLINE float vsv_rc_bl_shape_exact(float mu, float eps, uint32_t *all_in) {
+  if (!(fabsf(mu) > eps)) { /* = !(mu > eps) && !(mu < -eps): inside (and NaN) */
+    return vsv_rc_sin_inl(0.5f * VSV_LAW_PI * mu / eps);
+  }
+  *all_in = 0u;
+  return (mu > 0.0f) ? 1.0f : -1.0f;
+}
 
 /** The same with the common case first: for |mu| <= eps_in (vsv_rc_layer_inner(eps)) the
  *  argument provably needs no clamp, so one comparison decides; every other mu (the edge of the
  *  layer, outside, NaN) takes the exact path. Same result, bit for bit, for every mu. */
-VSV_RC_INLINE float vsv_rc_bl_shape(float mu, float eps, float eps_in, float *x,
-                                    uint32_t *all_in) {
-  if (fabsf(mu) <= eps_in) {
-    *x = 0.5f * VSV_LAW_PI * mu / eps;
-    return vsv_rc_sin_poly(*x);
+VSV_RC_INLINE float vsv_rc_bl_shape(float mu, float eps, float eps_in, uint32_t *all_in) {
+  if (VSV_LIKELY(fabsf(mu) <= eps_in)) {
+    return vsv_rc_sin_poly(0.5f * VSV_LAW_PI * mu / eps);
   }
-  return vsv_rc_bl_shape_exact(mu, eps, x, all_in);
+  return vsv_rc_bl_shape_exact(mu, eps, all_in);
 }
 
 /** Largest m <= eps with fl(fl(pi/2 m) / eps) <= pi/2, i.e. the |mu| up to which the boundary

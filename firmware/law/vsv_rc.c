@@ -34,6 +34,7 @@ void vsv_rc_derive(const vsv_rc_config_t *cfg, vsv_rc_state_t *st) {
   d->eps1_in = vsv_rc_layer_inner(cfg->eps1);
   d->eps2_in = vsv_rc_layer_inner(cfg->eps2);
   d->eps3_in = vsv_rc_layer_inner(cfg->eps3);
+  d->km_nm_v = cfg->km_nm_v;
   d->b3 = cfg->km_nm_v / cfg->Ja_kgm2;
   d->phi3_gain = d->b3 * 2.0f * st->p3;
   d->dtb_km_v = cfg->dTb_max_nm / cfg->km_nm_v;
@@ -86,13 +87,13 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   const vsv_rc_derived_t *d;
   float m, y, v, x2, w, g, ff, c_x2, wdot_model, a_model, d_meas, dhat;
   float x11, x12, phi1, rho1, mu1, s1, xl1, slope1, u1, edd, phi1_dot, u1_dot, a_dot;
-  float z2, phi2, rho2, mu2, s2, xl2, f2, u2_dot, z3, phi3, rho3, mu3, s3, xl3;
+  float z2, phi2, rho2, mu2, s2, f2, u2_dot, z3, phi3, rho3, mu3, s3;
   float u_known, u, au, u_sat;
   uint32_t all_in = 1u; /* every |mu_i| <= eps_i (cleared by an outside branch) */
-  if (cfg == NULL || st == NULL || in == NULL || u_v == NULL) {
+  if (VSV_UNLIKELY(cfg == NULL || st == NULL || in == NULL || u_v == NULL)) {
     return VSV_E_NULL;
   }
-  if (st->magic != VSV_RC_MAGIC) {
+  if (VSV_UNLIKELY(st->magic != VSV_RC_MAGIC)) {
     return VSV_E_STATE;
   }
   d = &st->d;
@@ -103,7 +104,7 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   w = in->omega_rad_s;
   /* G(y): the caller's (vsv_controller: the estimator's, same model, same bits) or our own. */
   g = in->flow_gain_m_rad;
-  if (!(g > 0.0f)) {
+  if (VSV_UNLIKELY(!(g > 0.0f))) {
     g = vsv_rc_flow_gain_inl(cfg, d, y);
   }
   ff = cfg->load_f0_n + cfg->load_k_n_m * (y - cfg->load_y0_m) + cfg->load_c_ns_m * v;
@@ -134,7 +135,7 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   /* Boundary layer u11 = -rho1 s1 and its slope BL'(mu1) (0 outside the layer). cos(x) =
    * sin(pi/2 - |x|) on [-pi/2, pi/2], with no clamp: inside the layer |x| <= pi/2 (1 + 2^-23)^2,
    * so pi/2 - |x| lies in [-2 ulp, pi/2], where vsv_rc_sin_inl's clamp never acts. */
-  if (fabsf(mu1) <= d->eps1_in) { /* common case: no clamp needed (vsv_rc_layer_inner) */
+  if (VSV_LIKELY(fabsf(mu1) <= d->eps1_in)) { /* common case: no clamp needed (vsv_rc_layer_inner) */
     xl1 = 0.5f * VSV_LAW_PI * mu1 / cfg->eps1;
     s1 = vsv_rc_sin_poly(xl1);
     slope1 = d->nrho1_slope * vsv_rc_sin_poly(0.5f * VSV_LAW_PI - fabsf(xl1));
@@ -165,7 +166,7 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   phi2 = d->two_p2 * z2; /* 2 P2 z2; B2 = 1 on the slow manifold (input: the force m G u2') */
   rho2 = d->rho2_n;
   mu2 = phi2 * rho2;
-  s2 = vsv_rc_bl_shape(mu2, cfg->eps2, d->eps2_in, &xl2, &all_in); /* u12 = -rho2 s2 */
+  s2 = vsv_rc_bl_shape(mu2, cfg->eps2, d->eps2_in, &all_in); /* u12 = -rho2 s2 */
   /* The voltage held over [t_k, t_k+1) sets a constant u2' over the tick: take the inertial
    * part of the virtual force at mid-tick (midpoint rule) so the integrated feedforward has no
    * O(T) lead or lag. F2 = u1(mid) - M(mid) + u12 + u22 = A + (T/2) A' + u12 + u22. */
@@ -176,27 +177,31 @@ int32_t vsv_rc_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st, const vsv_la
   /* ---- loop 3: motor speed error -> voltage ---- */
   z3 = w - st->u2_rad_s;
   u_known = (cfg->Bm_nms_rad * (w + d->half_tick_s * u2_dot) + c_x2 +
-             cfg->Ja_kgm2 * (u2_dot - cfg->k3 * z3)) / cfg->km_nm_v;
+             cfg->Ja_kgm2 * (u2_dot - cfg->k3 * z3)) / d->km_nm_v;
   phi3 = d->phi3_gain * z3;
   rho3 = (d->dtb_km_v + st->rhoE3 * fabsf(u_known)) / d->one_m_rhoE3;
   mu3 = phi3 * rho3;
-  s3 = vsv_rc_bl_shape(mu3, cfg->eps3, d->eps3_in, &xl3, &all_in); /* u13 = -rho3 s3 */
+  s3 = vsv_rc_bl_shape(mu3, cfg->eps3, d->eps3_in, &all_in); /* u13 = -rho3 s3 */
   u = u_known - rho3 * s3;
 
-  /* Anti-windup: integrate u2 with the rate the clipped voltage can deliver. u_sat =
-   * vsv_clampf(u, -u_max, u_max); a non-finite u (NaN fails every comparison, an infinity
-   * exceeds u_max) is refused on the same, rarely taken, branch: one comparison per tick. */
+  /* Anti-windup: integrate u2 with the rate the clipped voltage can deliver,
+   * u2 += T (u2' - B3 (u - u_sat)), u_sat = vsv_clampf(u, -u_max, u_max). Not clipped: u - u_sat
+   * = +0 and u2' - B3 (+0) = u2' exactly, so u2 += T u2'. A non-finite u (NaN fails every
+   * comparison, an infinity exceeds u_max) is refused on the clipping branch: one comparison
+   * per tick. */
   au = fabsf(u);
-  u_sat = u;
-  if (!(au <= cfg->u_max_v)) {
+  if (VSV_LIKELY(au <= cfg->u_max_v)) {
+    st->u2_rad_s += cfg->tick_s * u2_dot;
+    st->u_prev_v = u;
+  } else {
     if (!(au <= FLT_MAX)) { /* = !isfinite(u) */
       return VSV_E_RANGE;
     }
     u_sat = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
+    st->u2_rad_s += cfg->tick_s * (u2_dot - d->b3 * (u - u_sat));
+    st->u_prev_v = u_sat;
   }
-  st->u2_rad_s += cfg->tick_s * (u2_dot - d->b3 * (u - u_sat));
   st->dhat_n += d->tick_wl * (d_meas - dhat);
-  st->u_prev_v = u_sat;
   st->in_layer = all_in;
 
   st->diag.u1_n = u1;

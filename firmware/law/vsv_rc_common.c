@@ -10,16 +10,6 @@ float vsv_rc_sin_half_pi(float x) { return vsv_rc_sin_inl(x); }
 
 float vsv_rc_boundary(float mu, float rho, float eps) { return vsv_rc_boundary_inl(mu, rho, eps); }
 
-float vsv_rc_bl_shape_exact(float mu, float eps, float *x, uint32_t *all_in) {
-  if (!(fabsf(mu) > eps)) { /* = !(mu > eps) && !(mu < -eps): inside (and NaN) */
-    *x = 0.5f * VSV_LAW_PI * mu / eps;
-    return vsv_rc_sin_inl(*x);
-  }
-  *x = 0.0f;
-  *all_in = 0u;
-  return (mu > 0.0f) ? 1.0f : -1.0f;
-}
-
 float vsv_rc_layer_inner(float eps) {
   const float h = 0.5f * VSV_LAW_PI;
   float m = eps;

@@ -155,6 +155,8 @@ typedef struct {
                              the step then makes one comparison instead of three) */
   float eps2_in;        /**< the same for mu2 */
   float eps3_in;        /**< the same for mu3 */
+  float km_nm_v;        /**< k_m-bar, a copy: loop 3 reads it from here (measured: the M4F build
+                             then keeps no stack slot for it across the tick) */
 } vsv_rc_derived_t;
 
 typedef struct {
