@@ -81,12 +81,12 @@ int32_t vsv_controller_init(const vsv_controller_config_t *cfg, vsv_controller_s
   st->u_prev_v = 0.0f;
   /* The RC needs the flow gain G(y) the estimator computes anyway: hand it over when both
    * configs hold the same design model (equal values give the same G bit for bit). */
-  st->share_flow_gain =
+  st->flow_gain_share =
       (cfg->law == VSV_LAW_RC && cfg->est.mode == VSV_VEL_EST_FLOW &&
        cfg->est.S1_m2 == cfg->rc.S1_m2 && cfg->est.S2_m2 == cfg->rc.S2_m2 &&
        cfg->est.V0_m3 == cfg->rc.V0_m3 && cfg->est.beta_e_pa == cfg->rc.beta_e_pa &&
        cfg->est.kq_m3_rad == cfg->rc.kq_m3_rad && cfg->est.stroke_m == cfg->rc.stroke_m)
-          ? 1u : 0u;
+          ? 1.0f : 0.0f;
   st->magic = VSV_CTRL_MAGIC;
   return VSV_OK;
 }
@@ -144,37 +144,38 @@ VSV_CTRL_INLINE int32_t step_body(const vsv_controller_config_t *cfg, vsv_contro
                                   const vsv_meas_t *meas, const float *ydot_true,
                                   vsv_controller_out_t *out) {
   vsv_law_in_t in;
-  float vhat = 0.0f;
-  float u = 0.0f;
+  vsv_ref_sample_t r;
+  float vhat, u, g;
   uint32_t status = 0u;
   int32_t rc;
-  if (cfg == NULL || st == NULL || meas == NULL || out == NULL) {
+  if (VSV_UNLIKELY(cfg == NULL || st == NULL || meas == NULL || out == NULL)) {
     out_misuse(out);
     return VSV_E_NULL;
   }
-  if (st->magic != VSV_CTRL_MAGIC) {
+  if (VSV_UNLIKELY(st->magic != VSV_CTRL_MAGIC)) {
     out_misuse(out);
     return VSV_E_STATE;
   }
   if (st->ticks < 0xFFFFFFFFu) {
     st->ticks += 1u;
   }
-  /* The reference sample goes straight into the law's input (no copy). */
-  vsv_ref_tick(&cfg->ref, &st->ref, &in.ref);
-  out->yd_m = in.ref.yd_m;
-  out->yd_dot_m_s = in.ref.yd_dot_m_s;
-  out->yd_ddot_m_s2 = in.ref.yd_ddot_m_s2;
-  out->yd_dddot_m_s3 = in.ref.yd_dddot_m_s3;
-  out->ydot_used_m_s = 0.0f;
+  /* The reference sample of this tick, into the output and the law's input. */
+  vsv_ref_tick(&cfg->ref, &st->ref, &r);
+  in.ref = r;
+  out->yd_m = r.yd_m;
+  out->yd_dot_m_s = r.yd_dot_m_s;
+  out->yd_ddot_m_s2 = r.yd_ddot_m_s2;
+  out->yd_dddot_m_s3 = r.yd_dddot_m_s3;
   in.y_m = meas->y_m;
   in.force_n = meas->force_n;
   in.omega_rad_s = meas->omega_rad_s;
 
   /* 1. measurement checks. One test accepts every good set (a NaN fails every comparison,
    * an infinity the range ones); only a rejected set is told apart: non-finite, or range. */
-  if (!(in.y_m >= cfg->y_min_m && in.y_m <= cfg->y_max_m &&
-        fabsf(in.force_n) <= cfg->force_max_n && fabsf(in.omega_rad_s) <= cfg->omega_max_rad_s) ||
-      (ydot_true != NULL && !vsv_finite(*ydot_true))) {
+  if (VSV_UNLIKELY(!(in.y_m >= cfg->y_min_m && in.y_m <= cfg->y_max_m &&
+                     fabsf(in.force_n) <= cfg->force_max_n &&
+                     fabsf(in.omega_rad_s) <= cfg->omega_max_rad_s) ||
+                   (ydot_true != NULL && !vsv_finite(*ydot_true)))) {
     if (!vsv_finite(in.y_m) || !vsv_finite(in.force_n) || !vsv_finite(in.omega_rad_s) ||
         (ydot_true != NULL && !vsv_finite(*ydot_true))) {
       status = VSV_STATUS_FAULT_MEAS_NAN;
@@ -182,55 +183,72 @@ VSV_CTRL_INLINE int32_t step_body(const vsv_controller_config_t *cfg, vsv_contro
       status = VSV_STATUS_FAULT_MEAS_RANGE;
     }
     out->ydot_est_m_s = st->est.vhat_m_s;
+    out->ydot_used_m_s = 0.0f;
     return fault_tick(st, out, status);
   }
   /* 2. velocity estimate */
   rc = vsv_vel_est_tick(&cfg->est, &st->est, in.y_m, in.omega_rad_s, &vhat);
-  if (rc != VSV_OK) {
+  if (VSV_UNLIKELY(rc != VSV_OK)) {
     out->ydot_est_m_s = 0.0f;
+    out->ydot_used_m_s = 0.0f;
     return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
   }
+  g = st->est.flow_gain_m_rad;
   out->ydot_est_m_s = vhat;
-  /* 3.-4. the law */
+  /* 3.-4. the law (u is written by the law on success) */
   in.ydot_m_s = (ydot_true != NULL) ? *ydot_true : vhat;
   out->ydot_used_m_s = in.ydot_m_s;
-  in.flow_gain_m_rad = (st->share_flow_gain != 0u) ? st->est.flow_gain_m_rad : 0.0f;
-  switch (cfg->law) {
-    case VSV_LAW_RC:
-      rc = vsv_rc_step(&cfg->rc, &st->rc, &in, &u); /* VSV_OK implies a finite u */
-      break;
-    case VSV_LAW_RC_LITERAL:
-      rc = vsv_rc_literal_step(&cfg->rc_literal, &st->rc, &in, &u); /* same */
-      break;
-    case VSV_LAW_SMC:
-      rc = vsv_smc_step(&cfg->smc, &in, &u);
-      if (rc == VSV_OK && !vsv_finite(u)) {
-        rc = VSV_E_RANGE;
-      }
-      break;
-    default:
-      rc = vsv_hti_step(&cfg->hti, &in, &u);
-      if (rc == VSV_OK && !vsv_finite(u)) {
-        rc = VSV_E_RANGE;
-      }
-      break;
-  }
-  if (rc != VSV_OK) {
-    return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
-  }
-  /* 5. saturation (u is finite: one comparison when not clipped) */
-  out->u_unsat_v = u;
-  if (fabsf(u) > cfg->u_max_v) {
-    u = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
-    status = VSV_STATUS_SATURATED;
-  }
-  if (cfg->law == VSV_LAW_RC || cfg->law == VSV_LAW_RC_LITERAL) {
+  if (VSV_LIKELY(cfg->law == VSV_LAW_RC)) {
+    /* G(y) from the estimator when both hold the same model (x 1), else 0 (x 0: the RC computes
+     * its own); G is finite and > 0, so the product is exact. */
+    in.flow_gain_m_rad = g * st->flow_gain_share;
+    rc = vsv_rc_step(&cfg->rc, &st->rc, &in, &u); /* VSV_OK implies a finite u */
+    if (VSV_UNLIKELY(rc != VSV_OK)) {
+      return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
+    }
+    /* 5. saturation (one comparison when not clipped) */
+    out->u_unsat_v = u;
+    if (VSV_UNLIKELY(fabsf(u) > cfg->u_max_v)) {
+      u = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
+      status = VSV_STATUS_SATURATED;
+    }
     /* every |mu_i| <= eps_i: the law's own flag (it tests exactly that) */
     if (st->rc.in_layer != 0u) {
       status |= VSV_STATUS_BOUNDARY_LAYER;
     }
-    if (cfg->law == VSV_LAW_RC) {
-      st->rc.u_prev_v = u; /* = vsv_rc_notify_output(&st->rc, u): u is finite here */
+    st->rc.u_prev_v = u; /* = vsv_rc_notify_output(&st->rc, u): u is finite here */
+  } else {
+    in.flow_gain_m_rad = 0.0f;
+    switch (cfg->law) {
+      case VSV_LAW_RC_LITERAL:
+        rc = vsv_rc_literal_step(&cfg->rc_literal, &st->rc, &in, &u); /* OK: u finite */
+        break;
+      case VSV_LAW_SMC:
+        rc = vsv_smc_step(&cfg->smc, &in, &u);
+        if (rc == VSV_OK && !vsv_finite(u)) {
+          rc = VSV_E_RANGE;
+        }
+        break;
+      default:
+        rc = vsv_hti_step(&cfg->hti, &in, &u);
+        if (rc == VSV_OK && !vsv_finite(u)) {
+          rc = VSV_E_RANGE;
+        }
+        break;
+    }
+    if (rc != VSV_OK) {
+      return fault_tick(st, out, VSV_STATUS_FAULT_INTERNAL);
+    }
+    /* 5. saturation */
+    out->u_unsat_v = u;
+    if (fabsf(u) > cfg->u_max_v) {
+      u = (u > 0.0f) ? cfg->u_max_v : -cfg->u_max_v;
+      status = VSV_STATUS_SATURATED;
+    }
+    if (cfg->law == VSV_LAW_RC_LITERAL && fabsf(st->rc.diag.mu[0]) <= cfg->rc_literal.eps1 &&
+        fabsf(st->rc.diag.mu[1]) <= cfg->rc_literal.eps2 &&
+        fabsf(st->rc.diag.mu[2]) <= cfg->rc_literal.eps3) {
+      status |= VSV_STATUS_BOUNDARY_LAYER;
     }
   }
   out->u_v = u;

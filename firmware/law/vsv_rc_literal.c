@@ -91,8 +91,6 @@ int32_t vsv_rc_literal_step(const vsv_rc_config_t *cfg, vsv_rc_state_t *st,
   st->diag.rho[0] = rho1;
   st->diag.rho[1] = rho2;
   st->diag.rho[2] = rho3;
-  st->in_layer = (fabsf(mu1) <= cfg->eps1 && fabsf(mu2) <= cfg->eps2 && fabsf(mu3) <= cfg->eps3)
-                     ? 1u : 0u;
   *u_v = u;
   return VSV_OK;
 }

@@ -85,7 +85,8 @@ typedef struct {
   vsv_rc_state_t rc;
   uint32_t ticks;            /**< steps since init (saturates at UINT32_MAX) */
   float u_prev_v;            /**< output of the previous step [V] */
-  uint32_t share_flow_gain;  /**< 1: the RC takes G(y) from the estimator (same design model) */
+  float flow_gain_share;     /**< 1: the RC takes G(y) from the estimator (same design model
+                                  in both configs, checked by init), else 0 */
   uint32_t magic;
 } vsv_controller_state_t;
 

@@ -169,8 +169,8 @@ typedef struct {
   uint32_t started;     /**< RC: 0 until the first step initialised u2 and dhat */
   uint32_t literal;     /**< 1: initialised by vsv_rc_literal_init */
   vsv_rc_diag_t diag;   /**< diagnostics of the last step */
-  uint32_t in_layer;    /**< 1 if the last step had every |mu_i| <= eps_i (the boundary-layer
-                             status bit of vsv_controller), else 0 */
+  uint32_t in_layer;    /**< RC: 1 if the last step had every |mu_i| <= eps_i (the
+                             boundary-layer status bit of vsv_controller), else 0 (literal: 0) */
   vsv_rc_derived_t d;   /**< RC: config-derived constants (vsv_rc_init); the config passed to
                              vsv_rc_step must be the one given to vsv_rc_init */
   uint32_t magic;
