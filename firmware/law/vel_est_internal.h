@@ -33,7 +33,7 @@ VSV_VEL_INLINE float vsv_vel_flow_gain_inl(const vsv_vel_est_config_t *cfg,
 VSV_VEL_INLINE int32_t vsv_vel_est_tick(const vsv_vel_est_config_t *cfg, vsv_vel_est_state_t *st,
                                         float y_m, float omega_rad_s, float *vhat_m_s) {
   float g, v_flow, err, vhat, off_n, bn;
-  if (cfg->mode == VSV_VEL_EST_FLOW) {
+  if (VSV_LIKELY(cfg->mode == VSV_VEL_EST_FLOW)) {
     g = vsv_vel_flow_gain_inl(cfg, st, y_m);
     v_flow = g * omega_rad_s;
   } else {
