@@ -114,10 +114,18 @@ int32_t vsv_q_gain16_from_float(float v, int32_t f_in, int32_t f_out, vsv_q_gain
   } while (0)
 #define TRY_GAIN16(v, fi, fo, dst, field)                                       \
   do {                                                                          \
-    if (vsv_q_gain16_from_float((v), (fi), (fo), (dst)) != VSV_OK ||            \
-        (dst)->k > 32767 || (dst)->k < -32767 || (dst)->shift > 46u) {          \
+    vsv_q_gain_t g16_;                                                          \
+    if (vsv_q_gain16_from_float((v), (fi), (fo), &g16_) != VSV_OK ||            \
+        g16_.k > 32767 || g16_.k < -32767 || g16_.shift > 46u) {                \
       return CFG_ERR(field); /* the RC needs every gain on the 16-bit fast path */ \
     }                                                                           \
+    *(dst) = vsv_q_g16_pack(g16_); /* packed: vsv_q_g16_t */                    \
+  } while (0)
+/* a gain the RC applies on the non-saturating path (vsv_q_g16_apply_hi): shift >= 16 */
+#define TRY_GAIN16_HI(v, fi, fo, dst, field)                                    \
+  do {                                                                          \
+    TRY_GAIN16((v), (fi), (fo), (dst), (field));                                \
+    if (vsv_q_g16_e(*(dst)) < 0) return CFG_ERR(field); /* |gain| >= 1/2 */     \
   } while (0)
 #define TRY_SIG(v, frac, dst, field)                                 \
   do {                                                               \
@@ -344,48 +352,48 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   TRY_SIG(f->stroke_m, Y, &q->stroke, VSV_RC_F_STROKE);
   TRY_SIG(f->load_f0_n, F, &q->f0, VSV_RC_F_LOAD_F0);
   TRY_SIG(f->load_y0_m, Y, &q->load_y0, VSV_RC_F_LOAD_Y0);
-  TRY_GAIN16(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
-  TRY_GAIN16(f->Bp_ns_m + f->load_c_ns_m, V, F, &q->g_bpc_v, VSV_RC_F_BP);
+  TRY_GAIN16_HI(f->load_k_n_m, Y, F, &q->g_load_k, VSV_RC_F_LOAD_K);
+  TRY_GAIN16_HI(f->Bp_ns_m + f->load_c_ns_m, V, F, &q->g_bpc_v, VSV_RC_F_BP);
   c_kq_s = f->pump_torque_coupling * f->kq_m3_rad / s_bar;
   /* a = g0 wdot, one gain per input (the products formed in float, one rounding) */
-  TRY_GAIN16(g0 * (f->km_nm_v / f->Ja_kgm2), U, A - 1, &q->g_am_u, VSV_RC_F_KM);
-  TRY_GAIN16(g0 * (f->Bm_nms_rad / f->Ja_kgm2), W, A - 1, &q->g_am_w, VSV_RC_F_BM);
-  TRY_GAIN16(g0 * (c_kq_s / f->Ja_kgm2), F, A - 1, &q->g_am_x2, VSV_RC_F_COUPLING);
-  TRY_GAIN16(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
+  TRY_GAIN16_HI(g0 * (f->km_nm_v / f->Ja_kgm2), U, A - 4, &q->g_am_u, VSV_RC_F_KM);
+  TRY_GAIN16_HI(g0 * (f->Bm_nms_rad / f->Ja_kgm2), W, A - 4, &q->g_am_w, VSV_RC_F_BM);
+  TRY_GAIN16_HI(g0 * (c_kq_s / f->Ja_kgm2), F, A - 4, &q->g_am_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16_HI(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
   /* loop 1: x11 = m e_y, x12 = m e_v folded into the gains; gains sharing an input merged */
-  TRY_GAIN16(2.0f * p12 * rho1 / f->eps1 * f->mass_kg, Y, SG - 1, &q->g_s1_ey, VSV_RC_F_EPS1);
-  TRY_GAIN16(2.0f * p22 * rho1 / f->eps1 * f->mass_kg, V, SG - 1, &q->g_s1_ev, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(2.0f * p12 * rho1 / f->eps1 * f->mass_kg, Y, SG - 4, &q->g_s1_ey, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(2.0f * p22 * rho1 / f->eps1 * f->mass_kg, V, SG - 4, &q->g_s1_ev, VSV_RC_F_EPS1);
   TRY_SIG(rho1, F, &q->rho1, VSV_RC_F_EPS1);
-  TRY_GAIN16(rho1, SG, F + 2, &q->g_rho1_s, VSV_RC_F_EPS1);
-  TRY_GAIN16(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, Y, F, &q->g_fb_ey, VSV_RC_F_K11);
-  TRY_GAIN16(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, V, F, &q->g_fb_ev, VSV_RC_F_K12);
+  TRY_GAIN16_HI(rho1, SG, F + 2, &q->g_rho1_s, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, Y, F, &q->g_fb_ey, VSV_RC_F_K11);
+  TRY_GAIN16_HI(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, V, F, &q->g_fb_ev, VSV_RC_F_K12);
   /* A' (u1' only in vsv_rc_q_u1_dot) */
   ksl = rho1 * rho1 * (0.5f * 3.14159265358979f / f->eps1);
-  TRY_GAIN16(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
+  TRY_GAIN16_HI(f->mass_kg, J, FD, &q->g_jerk, VSV_RC_F_MASS);
   TRY_GAIN16(f->Bp_ns_m + f->load_c_ns_m, A, FD, &q->g_bpc_acc, VSV_RC_F_LOAD_C);
   TRY_GAIN16(f->load_k_n_m, V, FD, &q->g_k_v, VSV_RC_F_LOAD_K);
-  TRY_GAIN16(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, V, FD, &q->g_ad_ev, VSV_RC_F_K11);
-  TRY_GAIN16(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, A, FD, &q->g_ad_edd, VSV_RC_F_K12);
-  TRY_GAIN16(2.0f * p12 * ksl * f->mass_kg, V, FD, &q->g_sl_ev, VSV_RC_F_EPS1);
-  TRY_GAIN16(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
-  TRY_GAIN16(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
+  TRY_GAIN16_HI(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, V, FD, &q->g_ad_ev, VSV_RC_F_K11);
+  TRY_GAIN16_HI(-(f->k12 + 2.0f * f->beta1 * p22) * f->mass_kg, A, FD, &q->g_ad_edd, VSV_RC_F_K12);
+  TRY_GAIN16_HI(2.0f * p12 * ksl * f->mass_kg, V, FD, &q->g_sl_ev, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(2.0f * p22 * f->mass_kg * ksl, A, FD, &q->g_sl_edd, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(0.5f * f->tick_s, FD, F, &q->g_half_t_u1d, VSV_RC_F_TICK);
   /* loop 2 */
-  TRY_GAIN16(2.0f * p2 * rho2 / f->eps2, F, SG, &q->g_s2_z2, VSV_RC_F_EPS2);
+  TRY_GAIN16_HI(2.0f * p2 * rho2 / f->eps2, F, SG, &q->g_s2_z2, VSV_RC_F_EPS2);
   TRY_SIG(rho2, F, &q->rho2, VSV_RC_F_EPS2);
-  TRY_GAIN16(rho2, SG, F + 2, &q->g_rho2_s, VSV_RC_F_EPS2);
-  TRY_GAIN16(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
+  TRY_GAIN16_HI(rho2, SG, F + 2, &q->g_rho2_s, VSV_RC_F_EPS2);
+  TRY_GAIN16_HI(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
   /* loop 3 */
-  TRY_GAIN16(f->Bm_nms_rad / f->km_nm_v, W, U - 3, &q->g_uk_w, VSV_RC_F_BM);
-  TRY_GAIN16((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U - 3, &q->g_uk_u2d,
+  TRY_GAIN16_HI(f->Bm_nms_rad / f->km_nm_v, W, U - 6, &q->g_uk_w, VSV_RC_F_BM);
+  TRY_GAIN16_HI((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U - 6, &q->g_uk_u2d,
            VSV_RC_F_JA);
-  TRY_GAIN16(c_kq_s / f->km_nm_v, F, U - 3, &q->g_uk_x2, VSV_RC_F_COUPLING);
-  TRY_GAIN16(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U - 3, &q->g_uk_z3, VSV_RC_F_K3);
+  TRY_GAIN16_HI(c_kq_s / f->km_nm_v, F, U - 6, &q->g_uk_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16_HI(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U - 6, &q->g_uk_z3, VSV_RC_F_K3);
   TRY_SIG(f->dTb_max_nm / f->km_nm_v / (1.0f - rhoE3), U, &q->rho3_0, VSV_RC_F_DTB);
   TRY_GAIN16(rhoE3 / (1.0f - rhoE3), U, U, &q->g_rho3_u, VSV_RC_F_DKM);
-  TRY_GAIN16(b3 * 2.0f * p3 / f->eps3, W, RV, &q->g_t3_z3, VSV_RC_F_EPS3);
+  TRY_GAIN16_HI(b3 * 2.0f * p3 / f->eps3, W, RV - 2, &q->g_t3_z3, VSV_RC_F_EPS3);
   TRY_SIG(f->u_max_v, U, &q->u_max, VSV_RC_F_UMAX);
-  TRY_GAIN16(b3 * f->tick_s, U, W, &q->g_u2_du, VSV_RC_F_KM);
-  TRY_GAIN16(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);
+  TRY_GAIN16_HI(b3 * f->tick_s, U, W, &q->g_u2_du, VSV_RC_F_KM);
+  TRY_GAIN16_HI(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);
   TRY_GAIN16(f->tick_s * f->load_est_w_rad_s, F, F, &q->g_twl, VSV_RC_F_WL);
   return VSV_OK;
 }

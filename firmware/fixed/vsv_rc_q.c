@@ -12,13 +12,19 @@
 #define SIGMA_ONE ((int32_t)1 << VSV_QF_SIGMA) /* sigma = 1: |mu| = eps */
 #define Q28_ONE ((int32_t)1 << 28)
 
-static int gain_ok(vsv_q_gain_t g) { return (g.shift <= 62u) ? 1 : 0; }
-static int gain_pos(vsv_q_gain_t g) { return (g.k > 0 && g.shift <= 62u) ? 1 : 0; }
+/* every RC gain is a packed 16-bit gain (vsv_q_g16_t); its validity is checked once, below */
+static int gain_ok(vsv_q_g16_t g) { return vsv_q_g16_ok(g); }
+static int gain_pos(vsv_q_g16_t g) { return (vsv_q_g16_k(g) > 0 && vsv_q_g16_ok(g)) ? 1 : 0; }
+static int32_t gk(vsv_q_g16_t g) { return vsv_q_g16_k(g); }
 /* Every RC gain is a 16-bit-mantissa gain with shift <= 46 (checked by init): the fast path. */
-static inline VSV_Q_ALWAYS_INLINE int32_t ap(vsv_q_gain_t g, int32_t x) {
-  return vsv_q_mul_fast(x, g.k, g.shift);
+static inline VSV_Q_ALWAYS_INLINE int32_t ap(vsv_q_g16_t g, int32_t x) {
+  return vsv_q_g16_apply(g, x);
 }
-static int fast_ok(vsv_q_gain_t g) { return (g.k >= -32767 && g.k <= 32767 && g.shift <= 46u) ? 1 : 0; }
+/* A gain whose shift init has checked to be >= 16 (|gain| < 1/2 in its formats): the product
+ * cannot overflow for any input, the non-saturating path without a run-time test. */
+static inline VSV_Q_ALWAYS_INLINE int32_t aph(vsv_q_g16_t g, int32_t x) {
+  return vsv_q_g16_apply_hi(g, x);
+}
 static inline VSV_Q_ALWAYS_INLINE int32_t add3(int32_t a, int32_t b, int32_t c) {
   return vsv_q_add(vsv_q_add(a, b), c);
 }
@@ -38,11 +44,11 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (!gain_ok(cfg->g_am_w) || !gain_ok(cfg->g_uk_w)) return CFG_ERR(VSV_RC_F_BM);
   if (!gain_ok(cfg->g_am_x2) || !gain_ok(cfg->g_uk_x2)) return CFG_ERR(VSV_RC_F_COUPLING);
   if (!gain_pos(cfg->g_m_acc) || !gain_pos(cfg->g_jerk)) return CFG_ERR(VSV_RC_F_MASS);
-  if (cfg->g_fb_ey.k >= 0 || !gain_ok(cfg->g_fb_ey) || cfg->g_ad_ev.k >= 0 ||
+  if (gk(cfg->g_fb_ey) >= 0 || !gain_ok(cfg->g_fb_ey) || gk(cfg->g_ad_ev) >= 0 ||
       !gain_ok(cfg->g_ad_ev)) {
     return CFG_ERR(VSV_RC_F_K11); /* -(k11 + 2 beta1 p12) m < 0 */
   }
-  if (cfg->g_fb_ev.k >= 0 || !gain_ok(cfg->g_fb_ev) || cfg->g_ad_edd.k >= 0 ||
+  if (gk(cfg->g_fb_ev) >= 0 || !gain_ok(cfg->g_fb_ev) || gk(cfg->g_ad_edd) >= 0 ||
       !gain_ok(cfg->g_ad_edd)) {
     return CFG_ERR(VSV_RC_F_K12); /* -(k12 + 2 beta1 p22) m < 0 */
   }
@@ -51,9 +57,9 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
     return CFG_ERR(VSV_RC_F_EPS1);
   }
   if (!gain_ok(cfg->g_s2_z2) || cfg->rho2 < 0) return CFG_ERR(VSV_RC_F_EPS2);
-  if (!gain_ok(cfg->g_u22_z2) || cfg->g_u22_z2.k > 0) return CFG_ERR(VSV_RC_F_BETA2);
+  if (!gain_ok(cfg->g_u22_z2) || gk(cfg->g_u22_z2) > 0) return CFG_ERR(VSV_RC_F_BETA2);
   if (!gain_pos(cfg->g_uk_u2d) || !gain_ok(cfg->g_uk_z3)) return CFG_ERR(VSV_RC_F_K3);
-  if (cfg->rho3_0 < 0 || !gain_ok(cfg->g_rho3_u) || cfg->g_rho3_u.k < 0) {
+  if (cfg->rho3_0 < 0 || !gain_ok(cfg->g_rho3_u) || gk(cfg->g_rho3_u) < 0) {
     return CFG_ERR(VSV_RC_F_DKM);
   }
   if (!gain_ok(cfg->g_t3_z3)) return CFG_ERR(VSV_RC_F_EPS3);
@@ -61,7 +67,7 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   if (!gain_pos(cfg->g_t_u2d) || !gain_pos(cfg->g_half_t_u1d)) return CFG_ERR(VSV_RC_F_TICK);
   if (!gain_pos(cfg->g_twl)) return CFG_ERR(VSV_RC_F_WL);
   {
-    /* every gain is a 16-bit fast-path gain: a table of offsets (small code), not a copy */
+    /* every gain is a valid packed 16-bit gain: a table of offsets (small code), not a copy */
 #define OFF(f) (uint16_t)offsetof(vsv_rc_q_config_t, f)
     static const uint16_t k_gains[] = {
         OFF(g_inv_mg), OFF(g_r), OFF(g_load_k), OFF(g_bpc_v), OFF(g_am_u), OFF(g_am_w),
@@ -73,9 +79,31 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
 #undef OFF
     uint32_t i;
     for (i = 0u; i < (uint32_t)(sizeof k_gains / sizeof k_gains[0]); i++) {
-      vsv_q_gain_t g;
+      vsv_q_g16_t g;
       memcpy(&g, (const unsigned char *)cfg + k_gains[i], sizeof g);
-      if (!fast_ok(g)) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
+      if (!vsv_q_g16_ok(g)) return CFG_ERR(VSV_RC_F_LAST); /* not a 16-bit gain (converter) */
+    }
+  }
+  {
+    /* the gains the step applies without a saturation test (aph): shift >= 16, i.e. |gain| <
+     * 1/2 in its formats, so x k / 2^shift fits for every int32 x (vsv_q_g16_apply_hi) */
+#define HI(f, e) {(uint16_t)offsetof(vsv_rc_q_config_t, f), (uint16_t)(e)}
+    static const uint16_t k_hi[][2] = {
+        HI(g_load_k, VSV_RC_F_LOAD_K), HI(g_bpc_v, VSV_RC_F_BP), HI(g_am_u, VSV_RC_F_KM),
+        HI(g_am_w, VSV_RC_F_BM), HI(g_am_x2, VSV_RC_F_COUPLING), HI(g_m_acc, VSV_RC_F_MASS),
+        HI(g_s1_ey, VSV_RC_F_EPS1), HI(g_s1_ev, VSV_RC_F_EPS1), HI(g_rho1_s, VSV_RC_F_EPS1),
+        HI(g_fb_ey, VSV_RC_F_K11), HI(g_fb_ev, VSV_RC_F_K12), HI(g_jerk, VSV_RC_F_MASS),
+        HI(g_ad_ev, VSV_RC_F_K11), HI(g_ad_edd, VSV_RC_F_K12), HI(g_sl_ev, VSV_RC_F_EPS1),
+        HI(g_sl_edd, VSV_RC_F_EPS1), HI(g_half_t_u1d, VSV_RC_F_TICK), HI(g_s2_z2, VSV_RC_F_EPS2),
+        HI(g_rho2_s, VSV_RC_F_EPS2), HI(g_u22_z2, VSV_RC_F_BETA2), HI(g_uk_w, VSV_RC_F_BM),
+        HI(g_uk_u2d, VSV_RC_F_JA), HI(g_uk_x2, VSV_RC_F_COUPLING), HI(g_uk_z3, VSV_RC_F_K3),
+        HI(g_t3_z3, VSV_RC_F_EPS3), HI(g_u2_du, VSV_RC_F_KM), HI(g_t_u2d, VSV_RC_F_TICK)};
+#undef HI
+    uint32_t i;
+    for (i = 0u; i < (uint32_t)(sizeof k_hi / sizeof k_hi[0]); i++) {
+      vsv_q_g16_t g;
+      memcpy(&g, (const unsigned char *)cfg + k_hi[i][0], sizeof g);
+      if (vsv_q_g16_e(g) < 0) return CFG_ERR(k_hi[i][1]); /* |gain| >= 1/2: not allowed here */
     }
   }
   st->u2 = 0;
@@ -148,19 +176,20 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
     if (den <= 0) return VSV_E_RANGE;
   }
   /* M0 = Bp v + ff = f0 + k (y - y0) + (Bp + c) v: formed once, used by d_meas and M */
-  m0 = add3(cfg->f0, ap(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), ap(cfg->g_bpc_v, in->ydot));
+  m0 = add3(cfg->f0, aph(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), aph(cfg->g_bpc_v, in->ydot));
 
   /* modelled rod acceleration (rigid fluid: y'' = G w') from the last applied voltage */
   a_model = 0;
   if (st->started != 0u) {
-    /* the three terms in Q9.22 (one bit coarser than a: the gains' shifts become >= 16, the
-     * two-MULS path that cannot overflow), then one saturating doubling to Q8.23 */
-    a_model = vsv_q_sub(vsv_q_sub(ap(cfg->g_am_u, st->u_prev), ap(cfg->g_am_w, in->omega)),
-                        ap(cfg->g_am_x2, in->force));
-    a_model = shl_sat(a_model, 1u);
+    /* the three terms in Q12.19 (4 bits coarser than a, 1.9e-6 m/s^2: the gains' shifts are
+     * >= 16 with 3 bits of headroom, the non-saturating path), then one saturating x16 to
+     * Q8.23 */
+    a_model = vsv_q_sub(vsv_q_sub(aph(cfg->g_am_u, st->u_prev), aph(cfg->g_am_w, in->omega)),
+                        aph(cfg->g_am_x2, in->force));
+    a_model = shl_sat(a_model, 4u);
     if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
   }
-  d_meas = vsv_q_sub(vsv_q_sub(in->force, ap(cfg->g_m_acc, a_model)), m0);
+  d_meas = vsv_q_sub(vsv_q_sub(in->force, aph(cfg->g_m_acc, a_model)), m0);
   if (st->started == 0u) {
     st->u2 = in->omega;
     st->dhat = d_meas;
@@ -171,43 +200,44 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* ---- loop 1: virtual force u1 [N]; x11 = m e_y, x12 = m e_v live in the gains ---- */
   e_y = vsv_q_sub(in->y, in->ref.yd);
   e_v = vsv_q_sub(in->ydot, in->ref.yd_dot);
-  /* sigma1's two terms in Q4.27 (shifts >= 16), doubled (saturating) to Q3.28 */
-  s1 = shl_sat(vsv_q_add(ap(cfg->g_s1_ey, e_y), ap(cfg->g_s1_ev, e_v)), 1u);
-  u11 = boundary(s1, cfg->rho1, ap(cfg->g_rho1_s, s1), 0);
+  /* sigma1's two terms in Q7.24 (shifts >= 16 with headroom), x16 (saturating) to Q3.28 */
+  s1 = shl_sat(vsv_q_add(aph(cfg->g_s1_ey, e_y), aph(cfg->g_s1_ev, e_v)), 4u);
+  u11 = boundary(s1, cfg->rho1, aph(cfg->g_rho1_s, s1), 0);
   cos1 = boundary_cos(s1);
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
    * part: feedforward m yd'' plus loop-1 feedback). In integers (M + A) - M == A exactly, so
    * loop 2 uses A itself (the float law forms u1 - M). The feedback gains are merged:
    * -k11 x11 - beta1 2 p12 x11 = g_fb_ey e_y, the same for x12. */
-  aa = add3(ap(cfg->g_m_acc, in->ref.yd_ddot), ap(cfg->g_fb_ey, e_y), ap(cfg->g_fb_ev, e_v));
+  aa = add3(aph(cfg->g_m_acc, in->ref.yd_ddot), aph(cfg->g_fb_ey, e_y), aph(cfg->g_fb_ev, e_v));
   aa = vsv_q_add(aa, u11);
   u1 = vsv_q_add(vsv_q_add(m0, dhat), aa);
 
   /* analytic A' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
   edd = vsv_q_sub(a_model, in->ref.yd_ddot);
-  t_s = vsv_q_mul_q15(vsv_q_add(ap(cfg->g_sl_ev, e_v), ap(cfg->g_sl_edd, edd)), cos1);
-  a_dot = add3(ap(cfg->g_jerk, in->ref.yd_dddot), ap(cfg->g_ad_ev, e_v), ap(cfg->g_ad_edd, edd));
+  t_s = vsv_q_mul_q15(vsv_q_add(aph(cfg->g_sl_ev, e_v), aph(cfg->g_sl_edd, edd)), cos1);
+  a_dot = add3(aph(cfg->g_jerk, in->ref.yd_dddot), aph(cfg->g_ad_ev, e_v), aph(cfg->g_ad_edd, edd));
   a_dot = vsv_q_sub(a_dot, t_s);
 
   /* ---- loop 2: force error -> rod-force target f2 -> virtual speed rate u2' ---- */
   z2 = vsv_q_sub(in->force, u1);
-  s2 = ap(cfg->g_s2_z2, z2);
-  u12 = boundary(s2, cfg->rho2, ap(cfg->g_rho2_s, s2), 0);
-  u22 = ap(cfg->g_u22_z2, z2);
+  s2 = aph(cfg->g_s2_z2, z2);
+  u12 = boundary(s2, cfg->rho2, aph(cfg->g_rho2_s, s2), 0);
+  u22 = aph(cfg->g_u22_z2, z2);
   /* f2 = A + (T/2) A' + u12 + u22 (midpoint rule of the float law) */
-  f2 = add3(aa, ap(cfg->g_half_t_u1d, a_dot), vsv_q_add(u12, u22));
+  f2 = add3(aa, aph(cfg->g_half_t_u1d, a_dot), vsv_q_add(u12, u22));
   u2_dot = ap(cfg->g_inv_mg, f2);
   if (cfg->equal_areas == 0u) u2_dot = vsv_q_mul(u2_dot, den, 28u);
 
   /* ---- loop 3: motor speed error -> voltage ---- */
   z3 = vsv_q_sub(in->omega, st->u2);
-  /* u_known's four terms in Q17.14 V (6.1e-5 V; shifts >= 16, the two-MULS path that cannot
-   * overflow), then one saturating shift to Q14.17 */
-  u_known = add3(ap(cfg->g_uk_w, in->omega), ap(cfg->g_uk_u2d, u2_dot), ap(cfg->g_uk_x2, in->force));
-  u_known = shl_sat(vsv_q_sub(u_known, ap(cfg->g_uk_z3, z3)), 3u);
+  /* u_known's four terms in Q20.11 V (4.9e-4 V, 25x finer than the 12 mV one LSB of f2 is
+   * worth here; shifts >= 16 with headroom, the non-saturating path), then one saturating
+   * x64 to Q14.17 */
+  u_known = add3(aph(cfg->g_uk_w, in->omega), aph(cfg->g_uk_u2d, u2_dot), aph(cfg->g_uk_x2, in->force));
+  u_known = shl_sat(vsv_q_sub(u_known, aph(cfg->g_uk_z3, z3)), 6u);
   rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
-  t3 = ap(cfg->g_t3_z3, z3);
-  s3 = vsv_q_mul(t3, rho3, (uint32_t)(23 + VSV_QF_VOLT_V - VSV_QF_SIGMA));
+  t3 = aph(cfg->g_t3_z3, z3);
+  s3 = vsv_q_mul(t3, rho3, (uint32_t)(VSV_QF_RECIP_V - 2 + VSV_QF_VOLT_V - VSV_QF_SIGMA)); /* t3 Q21 */
   u13 = boundary(s3, rho3, 0, 1);
   u = vsv_q_add(u_known, u13);
   if (is_sat(u)) return VSV_E_RANGE;
@@ -216,9 +246,9 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   u_sat = vsv_q_clamp(u, -cfg->u_max, cfg->u_max);
   /* u2 += T u2' - T (km/Ja)(u - clip u): the anti-windup term is one gain V -> rad/s, and
    * zero (skipped) while u is inside the limits */
-  u2n = vsv_q_add(st->u2, ap(cfg->g_t_u2d, u2_dot));
+  u2n = vsv_q_add(st->u2, aph(cfg->g_t_u2d, u2_dot));
   du = vsv_q_sub(u, u_sat);
-  if (du != 0) u2n = vsv_q_sub(u2n, ap(cfg->g_u2_du, du));
+  if (du != 0) u2n = vsv_q_sub(u2n, aph(cfg->g_u2_du, du));
   dhn = vsv_q_add(st->dhat, ap(cfg->g_twl, vsv_q_sub(d_meas, dhat)));
   if (is_sat(u2n) || is_sat(dhn)) return VSV_E_RANGE;
   st->u2 = u2n;

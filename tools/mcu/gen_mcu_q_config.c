@@ -48,17 +48,18 @@ static const field_t k_est[] = {
     FG(vsv_vel_est_q_config_t, g_flow), FG(vsv_vel_est_q_config_t, r_y),
     FI(vsv_vel_est_q_config_t, stroke), FG(vsv_vel_est_q_config_t, l1),
     FG(vsv_vel_est_q_config_t, tick),   FG(vsv_vel_est_q_config_t, tick_l2)};
+/* the RC gains are packed 16-bit gains (vsv_q_g16_t = int32_t: mantissa | (shift - 16) << 16) */
 #define R(kind, f) kind(vsv_rc_q_config_t, f)
 static const field_t k_rc[] = {
-    R(FU, equal_areas), R(FG, g_inv_mg),  R(FG, g_r),       R(FI, stroke),   R(FI, f0),
-    R(FI, load_y0),     R(FG, g_load_k),  R(FG, g_bpc_v),   R(FG, g_am_u),   R(FG, g_am_w),
-    R(FG, g_am_x2),     R(FG, g_m_acc),   R(FG, g_s1_ey),   R(FG, g_s1_ev),  R(FI, rho1),
-    R(FG, g_rho1_s),    R(FG, g_fb_ey),   R(FG, g_fb_ev),   R(FG, g_jerk),   R(FG, g_bpc_acc),
-    R(FG, g_k_v),       R(FG, g_ad_ev),   R(FG, g_ad_edd),  R(FG, g_sl_ev),  R(FG, g_sl_edd),
-    R(FG, g_half_t_u1d), R(FG, g_s2_z2),  R(FI, rho2),      R(FG, g_rho2_s), R(FG, g_u22_z2),
-    R(FG, g_uk_w),      R(FG, g_uk_u2d),  R(FG, g_uk_x2),   R(FG, g_uk_z3),  R(FI, rho3_0),
-    R(FG, g_rho3_u),    R(FG, g_t3_z3),   R(FI, u_max),     R(FG, g_u2_du),  R(FG, g_t_u2d),
-    R(FG, g_twl)};
+    R(FU, equal_areas), R(FI, g_inv_mg),  R(FI, g_r),       R(FI, stroke),   R(FI, f0),
+    R(FI, load_y0),     R(FI, g_load_k),  R(FI, g_bpc_v),   R(FI, g_am_u),   R(FI, g_am_w),
+    R(FI, g_am_x2),     R(FI, g_m_acc),   R(FI, g_s1_ey),   R(FI, g_s1_ev),  R(FI, rho1),
+    R(FI, g_rho1_s),    R(FI, g_fb_ey),   R(FI, g_fb_ev),   R(FI, g_jerk),   R(FI, g_bpc_acc),
+    R(FI, g_k_v),       R(FI, g_ad_ev),   R(FI, g_ad_edd),  R(FI, g_sl_ev),  R(FI, g_sl_edd),
+    R(FI, g_half_t_u1d), R(FI, g_s2_z2),  R(FI, rho2),      R(FI, g_rho2_s), R(FI, g_u22_z2),
+    R(FI, g_uk_w),      R(FI, g_uk_u2d),  R(FI, g_uk_x2),   R(FI, g_uk_z3),  R(FI, rho3_0),
+    R(FI, g_rho3_u),    R(FI, g_t3_z3),   R(FI, u_max),     R(FI, g_u2_du),  R(FI, g_t_u2d),
+    R(FI, g_twl)};
 #undef R
 static const field_t k_smc[] = {
     FG(vsv_smc_q_config_t, m_y), FG(vsv_smc_q_config_t, m_v), FG(vsv_smc_q_config_t, ks2),

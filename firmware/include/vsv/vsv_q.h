@@ -255,6 +255,65 @@ static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_fast(int32_t x, int32_t k, u
   return vsv_q_mul_fast_lo_shift(hi, lo, s);
 }
 
+#if defined(__GNUC__)
+#define VSV_Q_LIKELY(c) __builtin_expect(!!(c), 1)
+#else
+#define VSV_Q_LIKELY(c) (c)
+#endif
+
+/**
+ * A 16-bit gain packed in ONE word (the RC law's per-tick gains): bits 0..15 hold the mantissa
+ * k (two's complement, |k| <= 32767), bits 16..31 the signed exponent e = shift - 16
+ * (shift 0..46 <-> e -16..30). Value and contract are those of vsv_q_mul_fast(x, k, shift);
+ * the packing only saves loads on Cortex-M0+ (one LDR with an immediate offset, SXTH + ASRS to
+ * unpack, and the sign of e selects the non-saturating path without a compare).
+ * Unpacking relies on the modulo conversion to int16_t/int32_t and on arithmetic >>, as
+ * everything here (checked in vsv_q.c).
+ */
+typedef int32_t vsv_q_g16_t;
+
+/** Pack g (|g.k| <= 32767, g.shift <= 46: vsv_q_mul_fast's domain; the caller checks). */
+static inline vsv_q_g16_t vsv_q_g16_pack(vsv_q_gain_t g) {
+  return (vsv_q_g16_t)((((uint32_t)g.shift - 16u) << 16) | ((uint32_t)g.k & 0xFFFFu));
+}
+static inline int32_t vsv_q_g16_k(vsv_q_g16_t w) { return (int32_t)(int16_t)(uint16_t)((uint32_t)w & 0xFFFFu); }
+static inline int32_t vsv_q_g16_e(vsv_q_g16_t w) { return w >> 16; }
+/** The unpacked gain (k, shift); shift is e + 16 clipped to [0, 62] (a word that was not made
+ *  by vsv_q_g16_pack can give any k, e: vsv_q_g16_ok tells). */
+static inline vsv_q_gain_t vsv_q_g16_unpack(vsv_q_g16_t w) {
+  vsv_q_gain_t g;
+  const int32_t s = vsv_q_g16_e(w) + 16;
+  g.k = vsv_q_g16_k(w);
+  g.shift = (uint8_t)((s < 0) ? 0 : (s > 62) ? 62 : s);
+  return g;
+}
+/** 1 if w is a valid packed gain: |k| <= 32767 and shift = e + 16 in [0, 46]. */
+static inline int vsv_q_g16_ok(vsv_q_g16_t w) {
+  const int32_t e = vsv_q_g16_e(w);
+  return (vsv_q_g16_k(w) != -32768 && e >= -16 && e <= 30) ? 1 : 0;
+}
+
+/** round(x k / 2^shift) of a packed gain whose shift is >= 16 (e >= 0: |k / 2^shift| < 1/2,
+ *  so the product CANNOT overflow, no saturation needed: the caller has checked e >= 0 once,
+ *  at init). Exactly vsv_q_mul_fast(x, k, shift). ~12 instructions on Cortex-M0+. */
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_g16_apply_hi(vsv_q_g16_t w, int32_t x) {
+  const int32_t k = vsv_q_g16_k(w);
+  const int32_t e = vsv_q_g16_e(w);
+  const int32_t hi = (x >> 16) * k;
+  const int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * k;
+  return (((2 * hi + (lo >> 15)) >> e) + 1) >> 1;
+}
+
+/** round(x k / 2^shift) of a packed gain, exactly vsv_q_mul_fast(x, k, shift) (w valid). */
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_g16_apply(vsv_q_g16_t w, int32_t x) {
+  const int32_t k = vsv_q_g16_k(w);
+  const int32_t e = vsv_q_g16_e(w);
+  const int32_t hi = (x >> 16) * k;
+  const int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * k;
+  if (VSV_Q_LIKELY(e >= 0)) return (((2 * hi + (lo >> 15)) >> e) + 1) >> 1;
+  return vsv_q_mul_fast_lo_shift(hi, lo, (uint32_t)(e + 16));
+}
+
 /**
  * x * w / 2^15 for a Q15 factor w (|w| <= 32767, e.g. a vsv_q_sin_hpi_q15 value), rounding
  * half up, SATURATING (|x w / 2^15| may exceed 2^31 only for |x| near 2^31). Two MULS.
