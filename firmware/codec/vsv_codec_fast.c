@@ -45,9 +45,7 @@ int32_t vsv_codec_encode_cmd_fast(const vsv_codec_cmd_t *in, vsv_e2e_tx_t *tx,
   if (tx->counter > VSV_E2E_COUNTER_MASK) {
     return VSV_E_RANGE;
   }
-  v = (uint32_t)vsv_codec_to_raw(in->u_v, VSV_CODEC_VOLT_PER_V, VSV_CODEC_VOLT_MIN_V,
-                                 VSV_CODEC_VOLT_MAX_V, -VSV_CODEC_VOLT_RAW_MAX,
-                                 VSV_CODEC_VOLT_RAW_MAX, &sat);
+  v = (uint32_t)vsv_codec_volt_to_raw(in->u_v, &sat);
   vsv_codec_put_cmd(in->tick, in->drive_enable, v, tx, out);
   return (sat != 0u) ? VSV_CODEC_E_SATURATED : VSV_OK;
 }

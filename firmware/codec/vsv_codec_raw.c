@@ -1,8 +1,9 @@
 /* Controller-role codec, integer side (no float anywhere in this object, so the fixed-point
  * image links no soft-float code): the fused E2E check + decode of the three sensor frames to
- * the DBC raw integers, FADEC_DMD to raw, VSV_CMD from Q14.17, VSV_STATUS. Hand-written from
- * the DBC's layout (vsv_eha.dbc; VSV_STATUS through the generated pack) and checked against the
- * generic path by tests/codec. The manual is vsv/vsv_codec.h. */
+ * the DBC raw integers, FADEC_DMD to raw (fused with its E2E check, or decode only), VSV_CMD
+ * from Q14.17, VSV_STATUS. Hand-written from the DBC's layout (vsv_eha.dbc; the bodies are the
+ * inlines of vsv/vsv_codec_inline.h) and checked against the generic path (the cantools pack
+ * and unpack, vsv_e2e_check / vsv_e2e_protect) by tests/codec. The manual is vsv/vsv_codec.h. */
 #include <stddef.h>
 
 #include "gen/vsv_dbc_ctrl.h"
@@ -16,91 +17,41 @@ VSV_CODEC_STATIC_ASSERT(fast_force_len, VSV_DBC_CTRL_EHA_FORCE_LENGTH == VSV_COD
 VSV_CODEC_STATIC_ASSERT(fast_speed_len, VSV_DBC_CTRL_EHA_SPEED_LENGTH == VSV_CODEC_DLC);
 VSV_CODEC_STATIC_ASSERT(fast_cmd_len, VSV_DBC_CTRL_VSV_CMD_LENGTH == VSV_CODEC_DLC);
 VSV_CODEC_STATIC_ASSERT(fast_dmd_len, VSV_DBC_CTRL_FADEC_DMD_LENGTH == VSV_CODEC_DLC);
+VSV_CODEC_STATIC_ASSERT(fast_status_len, VSV_DBC_CTRL_VSV_STATUS_LENGTH == VSV_CODEC_DLC);
 VSV_CODEC_STATIC_ASSERT(fast_sensor_count, VSV_CODEC_SENSOR_COUNT == 3);
 
-typedef struct {
-  uint8_t crc_seed;  /* CRC state after the data ID (VSV_CODEC_CRC_SEED_*) */
-  uint8_t is_signed; /* value: 24-bit two's complement (1) or unsigned (0) */
-  int32_t raw_min;
-  int32_t raw_max;
-} sensor_layout_t;
+VSV_CODEC_STATIC_ASSERT(fast_shared_limit, VSV_CODEC_SPEED_RAW_MAX == VSV_CODEC_FORCE_RAW_MAX);
 
-static const sensor_layout_t k_sensor[VSV_CODEC_SENSOR_COUNT] = {
-    {VSV_CODEC_CRC_SEED_POS, 0u, 0, VSV_CODEC_POS_RAW_MAX},
-    {VSV_CODEC_CRC_SEED_FORCE, 1u, -VSV_CODEC_FORCE_RAW_MAX, VSV_CODEC_FORCE_RAW_MAX},
-    {VSV_CODEC_CRC_SEED_SPEED, 1u, -VSV_CODEC_SPEED_RAW_MAX, VSV_CODEC_SPEED_RAW_MAX},
-};
-
+/* The checked entry point of the fused sensor path (the node inlines the same body,
+ * vsv/vsv_codec_inline.h). */
 int32_t vsv_codec_rx_sensor_raw(uint32_t sensor, uint8_t max_delta_counter, vsv_e2e_rx_t *rx,
                                 const vsv_can_frame_t *frame, int32_t *e2e_status,
                                 vsv_codec_sensor_raw_t *out) {
-  const sensor_layout_t *l;
-  const uint8_t *d;
-  uint8_t counter;
-  uint8_t delta;
-  int32_t e2e;
-  uint32_t raw;
-  int32_t value;
   if (rx == NULL || frame == NULL || e2e_status == NULL || out == NULL) {
     return VSV_E_NULL;
   }
   if (sensor >= (uint32_t)VSV_CODEC_SENSOR_COUNT) {
     return VSV_E_RANGE;
   }
-  l = &k_sensor[sensor];
-  d = frame->data;
-  /* ---- E2E: as vsv_e2e_check with {data_id, dlc 8, max_delta_counter} ---- */
+  /* as vsv_e2e_check with {data_id, dlc 8, max_delta_counter} */
   if (max_delta_counter < 1u || max_delta_counter > VSV_E2E_MAX_DELTA_LIMIT) {
     *e2e_status = VSV_E_CONFIG_BASE - VSV_E2E_FIELD_MAX_DELTA;
     return VSV_E_FRAME;
   }
-  if (frame->dlc != VSV_CODEC_DLC) {
-    *e2e_status = (int32_t)VSV_E2E_WRONG_LENGTH;
+  return vsv_codec_rx_sensor_inline(sensor, max_delta_counter, rx, frame, e2e_status, out);
+}
+
+int32_t vsv_codec_rx_dmd_raw(uint8_t max_delta_counter, vsv_e2e_rx_t *rx,
+                             const vsv_can_frame_t *frame, int32_t *e2e_status,
+                             vsv_codec_dmd_raw_t *out) {
+  if (rx == NULL || frame == NULL || e2e_status == NULL || out == NULL) {
+    return VSV_E_NULL;
+  }
+  if (max_delta_counter < 1u || max_delta_counter > VSV_E2E_MAX_DELTA_LIMIT) {
+    *e2e_status = VSV_E_CONFIG_BASE - VSV_E2E_FIELD_MAX_DELTA;
     return VSV_E_FRAME;
   }
-  if (d[VSV_E2E_CRC_BYTE] != vsv_codec_crc8_frame8(l->crc_seed, d)) {
-    *e2e_status = (int32_t)VSV_E2E_WRONG_CRC;
-    return VSV_E_FRAME;
-  }
-  counter = (uint8_t)(d[VSV_E2E_COUNTER_BYTE] & VSV_E2E_COUNTER_MASK);
-  if (rx->has_last == 0u) {
-    rx->last_counter = counter;
-    rx->has_last = 1u;
-    rx->lost = 0u;
-    e2e = (int32_t)VSV_E2E_INITIAL;
-  } else {
-    delta = (uint8_t)((uint8_t)(counter - rx->last_counter) & VSV_E2E_COUNTER_MASK);
-    if (delta == 0u) {
-      *e2e_status = (int32_t)VSV_E2E_REPEATED;
-      return VSV_E_FRAME;
-    }
-    rx->last_counter = counter;
-    if (delta == 1u) {
-      rx->lost = 0u;
-      e2e = (int32_t)VSV_E2E_OK;
-    } else if (delta <= max_delta_counter) {
-      rx->lost = (uint8_t)(delta - 1u);
-      e2e = (int32_t)VSV_E2E_OK_SOME_LOST;
-    } else {
-      rx->lost = 0u;
-      *e2e_status = (int32_t)VSV_E2E_WRONG_SEQUENCE;
-      return VSV_E_FRAME;
-    }
-  }
-  *e2e_status = e2e;
-  /* ---- decode: as vsv_codec_decode_pos/force/speed (the id matched, dlc is 8) ---- */
-  raw = (uint32_t)d[4] | ((uint32_t)d[5] << 8) | ((uint32_t)d[6] << 16);
-  if (l->is_signed != 0u && (raw & 0x800000u) != 0u) {
-    raw |= 0xFF000000u;
-  }
-  value = (int32_t)raw;
-  if (value < l->raw_min || value > l->raw_max) {
-    return VSV_CODEC_E_RAW_RANGE;
-  }
-  out->tick = (uint16_t)((uint16_t)d[2] | (uint16_t)((uint16_t)d[3] << 8));
-  out->sensor_fault = (uint8_t)((d[VSV_E2E_COUNTER_BYTE] & 0x10u) >> 4);
-  out->raw = value;
-  return VSV_OK;
+  return vsv_codec_rx_dmd_inline(max_delta_counter, rx, frame, e2e_status, out);
 }
 
 int32_t vsv_codec_decode_dmd_raw(const vsv_can_frame_t *frame, vsv_codec_dmd_raw_t *out) {
@@ -144,21 +95,12 @@ int32_t vsv_codec_encode_cmd_q(const vsv_codec_cmd_q_t *in, vsv_e2e_tx_t *tx,
 
 int32_t vsv_codec_encode_status(const vsv_codec_status_t *in, vsv_e2e_tx_t *tx,
                                 vsv_can_frame_t *out) {
-  struct vsv_dbc_ctrl_vsv_status_t m;
   if (in == NULL || tx == NULL || out == NULL) {
     return VSV_E_NULL;
   }
   if (in->mode > VSV_CODEC_MODE_MAX || tx->counter > VSV_E2E_COUNTER_MASK) {
     return VSV_E_RANGE;
   }
-  m.crc = 0u;
-  m.counter = 0u;
-  m.mode = in->mode;
-  m.tick = in->tick;
-  m.status_word = in->status;
-  out->id = (uint16_t)VSV_CODEC_ID_STATUS;
-  out->dlc = (uint8_t)VSV_CODEC_DLC;
-  (void)vsv_dbc_ctrl_vsv_status_pack(out->data, &m, VSV_CODEC_DLC);
-  (void)vsv_e2e_protect(tx, VSV_CODEC_DATA_ID(VSV_CODEC_ID_STATUS), out);
+  vsv_codec_put_status(in->tick, in->mode, in->status, tx, out);
   return VSV_OK;
 }

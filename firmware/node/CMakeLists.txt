@@ -2,7 +2,8 @@
 # library per controller binding (vsv/vsv_node_ctl.h):
 #   vsv_node    the float controller (vsv_law)
 #   vsv_node_q  the fixed-point controller (vsv_law_q); exports VSV_NODE_FIXED=1 so that its
-#               users compile vsv_node.h with the same types. No floating point in it.
+#               users compile vsv_node.h with the same types, and VSV_CODEC_INTEGER_ONLY=1 (the
+#               codec headers' float inlines left out). No floating point in it.
 add_library(vsv_node STATIC vsv_node.c)
 target_include_directories(vsv_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vsv_node PUBLIC vsv_law vsv_codec vsv_fw_headers)
@@ -12,7 +13,7 @@ vsv_firmware_flags(vsv_node)
 if(TARGET vsv_law_q)
   add_library(vsv_node_q STATIC vsv_node.c)
   target_include_directories(vsv_node_q PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(vsv_node_q PUBLIC VSV_NODE_FIXED=1)
+  target_compile_definitions(vsv_node_q PUBLIC VSV_NODE_FIXED=1 VSV_CODEC_INTEGER_ONLY=1)
   target_link_libraries(vsv_node_q PUBLIC vsv_law_q vsv_codec vsv_fw_headers)
   set_target_properties(vsv_node_q PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                         C_EXTENSIONS OFF)

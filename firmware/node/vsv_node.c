@@ -5,6 +5,7 @@
 
 #include <string.h>
 
+#include "vsv/vsv_codec_inline.h"
 #include "vsv_node_internal.h"
 
 #define VSV_NODE_MAGIC 0x4E4F4445u /* "NODE" */
@@ -62,14 +63,13 @@ static void reset_sensors(vsv_node_state_t *st) {
   uint32_t i;
   for (i = 0u; i < (uint32_t)VSV_NODE_SENSOR_COUNT; ++i) {
     (void)vsv_e2e_rx_reset(&st->rx[i]);
-    st->sample[i].fresh = 0u;
   }
+  st->set_mask = 0u;
   st->has_last_set = 0u;
 }
 
 int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
   int32_t rc;
-  uint32_t i;
   if (cfg == NULL || st == NULL) {
     return VSV_E_NULL;
   }
@@ -84,14 +84,8 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
     memset(st, 0, sizeof *st);
     return rc;
   }
-  for (i = 0u; i < (uint32_t)VSV_NODE_RX_COUNT; ++i) {
-    static const uint16_t ids[VSV_NODE_RX_COUNT] = {
-        (uint16_t)VSV_CODEC_ID_POS, (uint16_t)VSV_CODEC_ID_FORCE, (uint16_t)VSV_CODEC_ID_SPEED,
-        (uint16_t)VSV_CODEC_ID_DMD};
-    st->rx_cfg[i].data_id = VSV_CODEC_DATA_ID(ids[i]);
-    st->rx_cfg[i].dlc = (uint8_t)VSV_CODEC_DLC;
-    st->rx_cfg[i].max_delta_counter = cfg->max_delta_counter;
-  }
+  /* The frames' E2E parameters are the codec's constants (data ID, dlc 8) and
+   * cfg->max_delta_counter (validated above). */
   reset_sensors(st);
   (void)vsv_e2e_rx_reset(&st->rx[VSV_NODE_RX_DMD]);
   (void)vsv_e2e_tx_init(&st->tx_cmd);
@@ -107,56 +101,20 @@ int32_t vsv_node_init(const vsv_node_config_t *cfg, vsv_node_state_t *st) {
   return VSV_OK;
 }
 
-/* The generic check (FADEC_DMD, every 10th tick). */
-static int32_t e2e_check(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
-  const int32_t r = vsv_e2e_check(&st->rx_cfg[idx], &st->rx[idx], frame);
-  st->last_e2e = r;
-  if (r == (int32_t)VSV_E2E_OK_SOME_LOST) {
-    st->events |= VSV_NODE_ST_FRAMES_LOST;
-  }
-  if (!VSV_E2E_ACCEPTED(r)) {
-    st->events |= VSV_NODE_ST_E2E_REJECTED;
-    return VSV_E_FRAME;
-  }
-  return VSV_OK;
-}
-
-/* A sensor frame: the codec's fused E2E check + decode to the raw value
- * (vsv_codec_rx_sensor_raw, the same result as vsv_e2e_check then vsv_codec_decode_*: the
- * counter advances only for a frame that passed the CRC, the value is range-checked only in
- * an accepted frame). The raw value is converted when the set is taken (vsv_node_take_set). */
-static int32_t on_sensor(vsv_node_state_t *st, uint32_t idx, const vsv_can_frame_t *frame) {
-  vsv_codec_sensor_raw_t v;
+/* FADEC_DMD (every 10th tick): the codec's fused E2E check + raw decode (as vsv_e2e_check then
+ * vsv_codec_decode_dmd_raw), then the binding's conversion. */
+static int32_t on_dmd(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                      const vsv_can_frame_t *frame) {
+  vsv_codec_dmd_raw_t v;
   int32_t e2e = (int32_t)VSV_E2E_OK;
-  const int32_t rc = vsv_codec_rx_sensor_raw(idx, st->rx_cfg[idx].max_delta_counter,
-                                             &st->rx[idx], frame, &e2e, &v);
+  const int32_t rc = vsv_codec_rx_dmd_inline(cfg->max_delta_counter, &st->rx[VSV_NODE_RX_DMD],
+                                             frame, &e2e, &v);
   st->last_e2e = e2e;
   if (e2e == (int32_t)VSV_E2E_OK_SOME_LOST) {
     st->events |= VSV_NODE_ST_FRAMES_LOST;
   }
   if (rc != VSV_OK) {
     st->events |= (rc == VSV_E_FRAME) ? VSV_NODE_ST_E2E_REJECTED : VSV_NODE_ST_DECODE_ERROR;
-    return rc;
-  }
-  if (v.sensor_fault != 0u) {
-    st->events |= VSV_NODE_ST_SENSOR_FAULT;
-  }
-  st->sample[idx].raw = v.raw;
-  st->sample[idx].tick = v.tick;
-  st->sample[idx].fault = v.sensor_fault;
-  st->sample[idx].fresh = 1u;
-  return VSV_OK;
-}
-
-static int32_t on_dmd(vsv_node_state_t *st, const vsv_can_frame_t *frame) {
-  vsv_codec_dmd_raw_t v;
-  int32_t rc = e2e_check(st, VSV_NODE_RX_DMD, frame);
-  if (rc != VSV_OK) {
-    return rc;
-  }
-  rc = vsv_codec_decode_dmd_raw(frame, &v);
-  if (rc != VSV_OK) {
-    st->events |= VSV_NODE_ST_DECODE_ERROR;
     return rc;
   }
   st->demand_m = vsv_node_ctl_demand(v.demand_raw);
@@ -166,9 +124,36 @@ static int32_t on_dmd(vsv_node_state_t *st, const vsv_can_frame_t *frame) {
   return VSV_OK;
 }
 
+/* The rare outcomes of a frame (rejections, ignored ids, FADEC_DMD), out of the sensor path. */
+static int32_t on_other(const vsv_node_config_t *cfg, vsv_node_state_t *st,
+                        const vsv_can_frame_t *frame, int32_t rc, int32_t e2e) {
+  if (rc == VSV_NODE_IGNORED) {
+    if (frame->id != VSV_CODEC_ID_DMD) {
+      st->last_rx_result = VSV_NODE_IGNORED;
+      return VSV_NODE_IGNORED;
+    }
+    rc = on_dmd(cfg, st, frame);
+    if (rc == VSV_OK) {
+      st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
+      st->last_rx_result = rc;
+      return rc;
+    }
+  } else {
+    /* a rejected sensor frame (VSV_E_FRAME: E2E; VSV_CODEC_E_RAW_RANGE: decode) */
+    if (e2e == (int32_t)VSV_E2E_OK_SOME_LOST) {
+      st->events |= VSV_NODE_ST_FRAMES_LOST;
+    }
+    st->events |= (rc == VSV_E_FRAME) ? VSV_NODE_ST_E2E_REJECTED : VSV_NODE_ST_DECODE_ERROR;
+  }
+  st->counters.rx_rejected = u32_sat_inc(st->counters.rx_rejected);
+  st->last_rx_result = rc;
+  return rc;
+}
+
 int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                           const vsv_can_frame_t *frame) {
-  int32_t rc;
+  int32_t rc = VSV_NODE_IGNORED;
+  int32_t e2e = (int32_t)VSV_E2E_OK;
   uint32_t idx;
   if (cfg == NULL || st == NULL || frame == NULL) {
     return VSV_E_NULL;
@@ -177,49 +162,60 @@ int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
     return VSV_E_STATE;
   }
   /* EHA_POS, EHA_FORCE, EHA_SPEED have consecutive ids (asserted above): one subtraction
-   * gives the sensor index. */
+   * gives the sensor index. A sensor frame: the codec's fused E2E check + raw decode, inlined
+   * (vsv/vsv_codec_inline.h; the same body as vsv_codec_rx_sensor_raw: the counter advances
+   * only for a frame that passed the CRC, the value is range-checked only in an accepted
+   * frame), straight into the sample; converted when the set is taken at the tick. */
   idx = (uint32_t)frame->id - (uint32_t)VSV_CODEC_ID_POS;
   if (idx < (uint32_t)VSV_NODE_SENSOR_COUNT) {
-    rc = on_sensor(st, idx, frame);
-  } else if (frame->id == VSV_CODEC_ID_DMD) {
-    rc = on_dmd(st, frame);
-  } else {
-    st->last_rx_result = VSV_NODE_IGNORED;
-    return VSV_NODE_IGNORED;
-  }
-  if (rc == VSV_OK) {
-    st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
-  } else {
-    st->counters.rx_rejected = u32_sat_inc(st->counters.rx_rejected);
-  }
-  st->last_rx_result = rc;
-  return rc;
-}
-
-/* 1 and the measurements when the three sensors hold a complete, valid, newer set. */
-int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_node_ctl_meas_t *meas, uint16_t *tick) {
-  vsv_node_sample_t *s = st->sample;
-  const uint16_t t = s[0].tick;
-  /* The three samples, unrolled (VSV_NODE_SENSOR_COUNT == 3 is asserted above). */
-  if (s[0].fresh == 0u || s[0].fault != 0u || s[1].fresh == 0u || s[1].fault != 0u ||
-      s[1].tick != t || s[2].fresh == 0u || s[2].fault != 0u || s[2].tick != t) {
-    return 0;
-  }
-  if (st->has_last_set != 0u) {
-    uint16_t age = (uint16_t)(t - st->last_set_tick);
-    if (age == 0u || age > 0x7FFFu) {
-      return 0; /* stale: not newer than the last consumed set */
+    vsv_codec_sensor_raw_t *v = &st->sample[idx].v;
+    rc = vsv_codec_rx_sensor_inline(idx, cfg->max_delta_counter, &st->rx[idx], frame, &e2e, v);
+    st->last_e2e = e2e;
+    if (rc == VSV_OK) {
+      uint32_t events = st->events;
+      uint32_t mask = (uint32_t)st->set_mask | (1u << idx);
+      if (v->sensor_fault != 0u) {
+        events |= VSV_NODE_ST_SENSOR_FAULT;
+        mask &= ~(1u << idx);
+      }
+      if (e2e == (int32_t)VSV_E2E_OK_SOME_LOST) {
+        events |= VSV_NODE_ST_FRAMES_LOST;
+      }
+      st->events = events;
+      st->set_mask = (uint8_t)mask;
+      st->counters.rx_accepted = u32_sat_inc(st->counters.rx_accepted);
+      st->last_rx_result = VSV_OK;
+      return VSV_OK;
     }
   }
-  s[0].fresh = 0u;
-  s[1].fresh = 0u;
-  s[2].fresh = 0u;
+  return on_other(cfg, st, frame, rc, e2e);
+}
+
+/* 1 and the measurements when the three sensors hold a complete, valid, newer set: each
+ * accepted since the last consumed set with SensorFault 0 (set_mask, kept by on_frame), the
+ * same Tick, newer than the last consumed set's. */
+VSV_CODEC_INLINE int32_t take_set(vsv_node_state_t *st, vsv_node_ctl_meas_t *meas,
+                                  uint16_t *tick) {
+  const vsv_node_sample_t *s = st->sample;
+  const uint16_t t = s[0].v.tick;
+  if (st->set_mask != 7u || s[1].v.tick != t || s[2].v.tick != t) {
+    return 0;
+  }
+  /* stale: not newer than the last consumed set (T - last mod 2^16 must be in 1..32767) */
+  if (st->has_last_set != 0u && (uint16_t)((uint16_t)(t - st->last_set_tick) - 1u) >= 0x7FFFu) {
+    return 0;
+  }
+  st->set_mask = 0u;
   st->last_set_tick = t;
   st->has_last_set = 1u;
-  vsv_node_ctl_meas(meas, s[VSV_NODE_SENSOR_POS].raw, s[VSV_NODE_SENSOR_FORCE].raw,
-                    s[VSV_NODE_SENSOR_SPEED].raw);
+  vsv_node_ctl_meas(meas, s[VSV_NODE_SENSOR_POS].v.raw, s[VSV_NODE_SENSOR_FORCE].v.raw,
+                    s[VSV_NODE_SENSOR_SPEED].v.raw);
   *tick = t;
   return 1;
+}
+
+int32_t vsv_node_take_set(vsv_node_state_t *st, vsv_node_ctl_meas_t *meas, uint16_t *tick) {
+  return take_set(st, meas, tick);
 }
 
 static void enter_failsafe(vsv_node_state_t *st, uint32_t cause) {
@@ -247,6 +243,44 @@ static int32_t activate(const vsv_node_config_t *cfg, vsv_node_state_t *st, vsv_
   return VSV_OK;
 }
 
+/* The mode logic before the control of a tick (the FADEC's requests, activation, a new
+ * demand, the FADEC watchdog); returns the state bits it sets (FADEC_SILENT). */
+static uint32_t mode_logic(const vsv_node_config_t *cfg, vsv_node_state_t *st, int32_t have_set,
+                           uint8_t fadec_fresh, const vsv_node_ctl_meas_t *meas) {
+  uint32_t state_bits = 0u;
+  /* Mode requests from the FADEC (the last accepted frame's). */
+  if (st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_STANDBY &&
+      st->mode != (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u) {
+    st->mode = (uint8_t)VSV_NODE_MODE_INIT;
+    st->failsafe_cause = 0u;
+    st->missed_ticks = 0u;
+  }
+  if (st->mode == (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u &&
+      st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_ACTIVE && have_set != 0 &&
+      (cfg->fadec_timeout_ticks == 0u || st->fadec_silent_ticks <= cfg->fadec_timeout_ticks)) {
+    (void)activate(cfg, st, vsv_node_ctl_meas_y(meas));
+  } else if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && fadec_fresh != 0u &&
+             st->demand_m != st->demand_applied_m) {
+    /* A new demand (the FADEC repeats an unchanged one: no re-planning then). */
+    if (vsv_node_ctl_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m) == VSV_OK) {
+      st->demand_applied_m = st->demand_m;
+    } else {
+      st->events |= VSV_NODE_ST_DEMAND_REJECTED;
+      st->demand_m = st->demand_applied_m;
+    }
+  }
+  /* FADEC watchdog. */
+  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u) {
+    if (st->fadec_silent_ticks > cfg->fadec_timeout_ticks) {
+      enter_failsafe(st, VSV_NODE_ST_FADEC_TIMEOUT);
+      (void)vsv_e2e_rx_reset(&st->rx[VSV_NODE_RX_DMD]); /* a restarted FADEC: accepted at once */
+    } else if (st->fadec_silent_ticks > (uint16_t)(cfg->fadec_timeout_ticks / 2u)) {
+      state_bits |= VSV_NODE_ST_FADEC_SILENT;
+    }
+  }
+  return state_bits;
+}
+
 int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                       vsv_node_output_t *out) {
   vsv_node_ctl_meas_t meas = {0};
@@ -257,7 +291,7 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   vsv_node_volt_t u_v = 0;
   uint32_t state_bits = 0u;
   uint32_t status;
-  int32_t rc;
+  uint16_t silent;
 
   if (out == NULL) {
     return VSV_E_NULL;
@@ -273,51 +307,28 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   st->counters.ticks = u32_sat_inc(st->counters.ticks);
 
   /* Inputs of this tick. */
-  have_set = vsv_node_take_set(st, &meas, &set_tick);
+  have_set = take_set(st, &meas, &set_tick);
   fadec_fresh = st->dmd_fresh;
   st->dmd_fresh = 0u;
-  st->fadec_silent_ticks = (fadec_fresh != 0u) ? 0u : u16_sat_inc(st->fadec_silent_ticks);
+  silent = (fadec_fresh != 0u) ? 0u : u16_sat_inc(st->fadec_silent_ticks);
+  st->fadec_silent_ticks = silent;
   if (have_set == 0) {
     st->events |= VSV_NODE_ST_SENSOR_MISSING;
   }
 
-  /* Mode requests from the FADEC (the last accepted frame's). */
-  if (st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_STANDBY &&
-      st->mode != (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u) {
-    st->mode = (uint8_t)VSV_NODE_MODE_INIT;
-    st->failsafe_cause = 0u;
-    st->missed_ticks = 0u;
-  }
-  if (st->mode == (uint8_t)VSV_NODE_MODE_INIT && st->has_demand != 0u &&
-      st->mode_request == (uint8_t)VSV_CODEC_MODE_REQ_ACTIVE && have_set != 0 &&
-      (cfg->fadec_timeout_ticks == 0u || st->fadec_silent_ticks <= cfg->fadec_timeout_ticks)) {
-    (void)activate(cfg, st, vsv_node_ctl_meas_y(&meas));
-  } else if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && fadec_fresh != 0u &&
-             st->demand_m != st->demand_applied_m) {
-    /* A new demand (the FADEC repeats an unchanged one: no re-planning then). */
-    if (vsv_node_ctl_set_demand(&cfg->ctrl, &st->ctrl, st->demand_m) == VSV_OK) {
-      st->demand_applied_m = st->demand_m;
-    } else {
-      st->events |= VSV_NODE_ST_DEMAND_REJECTED;
-      st->demand_m = st->demand_applied_m;
-    }
-  }
-
-  /* FADEC watchdog. */
-  if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && cfg->fadec_timeout_ticks != 0u) {
-    if (st->fadec_silent_ticks > cfg->fadec_timeout_ticks) {
-      enter_failsafe(st, VSV_NODE_ST_FADEC_TIMEOUT);
-      (void)vsv_e2e_rx_reset(&st->rx[VSV_NODE_RX_DMD]); /* a restarted FADEC: accepted at once */
-    } else if (st->fadec_silent_ticks > (uint16_t)(cfg->fadec_timeout_ticks / 2u)) {
-      state_bits |= VSV_NODE_ST_FADEC_SILENT;
-    }
+  /* The mode logic has nothing to do on the usual ACTIVE tick: ACTIVE requested, no new
+   * FADEC_DMD, FADEC watchdog off or not half-way. */
+  if (st->mode != (uint8_t)VSV_NODE_MODE_ACTIVE ||
+      st->mode_request != (uint8_t)VSV_CODEC_MODE_REQ_ACTIVE || fadec_fresh != 0u ||
+      (cfg->fadec_timeout_ticks != 0u && silent > (uint16_t)(cfg->fadec_timeout_ticks / 2u))) {
+    state_bits = mode_logic(cfg, st, have_set, fadec_fresh, &meas);
   }
 
   /* Control. */
   if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE) {
     int32_t missed = 1;
     if (have_set != 0) {
-      rc = vsv_node_ctl_step(&cfg->ctrl, &st->ctrl, &meas, &out->ctrl);
+      const int32_t rc = vsv_node_ctl_step(&cfg->ctrl, &st->ctrl, &meas, &out->ctrl);
       out->ran_law = 1u;
       st->ctrl_status_acc |= out->ctrl.status & 0xFFFFu;
       if (rc != VSV_OK) {
@@ -325,13 +336,13 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
       } else {
         u_v = vsv_node_ctl_u(&out->ctrl);
         drive = 1u;
-        missed = ((out->ctrl.status & VSV_STATUS_FAULT_MASK) != 0u) ? 1 : 0;
-        if (missed == 0) {
+        if ((out->ctrl.status & VSV_STATUS_FAULT_MASK) == 0u) {
+          missed = 0;
           st->missed_ticks = 0u;
         }
       }
     }
-    if (st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE && missed != 0) {
+    if (missed != 0 && st->mode == (uint8_t)VSV_NODE_MODE_ACTIVE) {
       st->missed_ticks = u16_sat_inc(st->missed_ticks);
       if (st->missed_ticks > cfg->sensor_timeout_ticks) {
         enter_failsafe(st, VSV_NODE_ST_SENSOR_TIMEOUT);
@@ -345,21 +356,21 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
       /* else: a controller fault tick: its safe 0 V, counted as missed. */
     }
   }
-  if (out->ran_law == 0u) {
-    out->ctrl = k_no_ctrl_out; /* defined contents when the law did not run */
-  }
   if (st->mode != (uint8_t)VSV_NODE_MODE_ACTIVE) {
     u_v = 0;
     drive = 0u;
+    if (st->mode == (uint8_t)VSV_NODE_MODE_FAILSAFE) {
+      state_bits |= VSV_NODE_ST_FAILSAFE | st->failsafe_cause;
+    }
   }
-  if (st->mode == (uint8_t)VSV_NODE_MODE_FAILSAFE) {
-    state_bits |= VSV_NODE_ST_FAILSAFE | st->failsafe_cause;
+  if (out->ran_law == 0u) {
+    out->ctrl = k_no_ctrl_out; /* defined contents when the law did not run */
   }
 
   /* VSV_CMD. */
   st->cmd_tick = (have_set != 0) ? set_tick : (uint16_t)(st->cmd_tick + 1u);
   vsv_node_ctl_sanitize(&u_v, &drive); /* float: a NaN (cannot happen) sends 0 V, drive off */
-  (void)vsv_node_ctl_encode_cmd(st->cmd_tick, drive, u_v, &st->tx_cmd, &out->frames[0]);
+  vsv_node_ctl_put_cmd(st->cmd_tick, drive, u_v, &st->tx_cmd, &out->frames[0]);
   out->count = 1u;
   st->u_last_v = u_v;
   st->drive_last = drive;
@@ -368,11 +379,7 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   status = (st->ctrl_status_acc & 0xFFFFu) | st->events | state_bits;
   out->status = status;
   if (st->status_countdown == 0u || st->mode != st->prev_mode) {
-    vsv_codec_status_t s;
-    s.tick = st->cmd_tick;
-    s.mode = st->mode;
-    s.status = status;
-    (void)vsv_codec_encode_status(&s, &st->tx_status, &out->frames[1]);
+    vsv_codec_put_status(st->cmd_tick, st->mode, status, &st->tx_status, &out->frames[1]);
     out->count = 2u;
     st->status_countdown = (uint8_t)(cfg->status_period_ticks - 1u);
     st->events = 0u;

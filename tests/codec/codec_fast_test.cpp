@@ -230,7 +230,9 @@ TEST(CodecFastPath, CrcSeedsAreTheDataIdPrefix) {
     unsigned seed;
   } k[] = {{VSV_CODEC_ID_CMD, VSV_CODEC_CRC_SEED_CMD}, {VSV_CODEC_ID_POS, VSV_CODEC_CRC_SEED_POS},
            {VSV_CODEC_ID_FORCE, VSV_CODEC_CRC_SEED_FORCE},
-           {VSV_CODEC_ID_SPEED, VSV_CODEC_CRC_SEED_SPEED}};
+           {VSV_CODEC_ID_SPEED, VSV_CODEC_CRC_SEED_SPEED},
+           {VSV_CODEC_ID_DMD, VSV_CODEC_CRC_SEED_DMD},
+           {VSV_CODEC_ID_STATUS, VSV_CODEC_CRC_SEED_STATUS}};
   for (const auto &e : k) {
     const uint16_t did = VSV_CODEC_DATA_ID(e.id);
     uint8_t c = VSV_E2E_CRC8_START;
@@ -392,4 +394,113 @@ TEST(CodecRawPath, CmdFromQ17RoundsHalfAwayAndSaturates) {
   EXPECT_EQ(vsv_codec_encode_cmd_q(&in, &tx, nullptr), VSV_E_NULL);
   vsv_e2e_tx_t bad{16};
   EXPECT_EQ(vsv_codec_encode_cmd_q(&in, &bad, &f), VSV_E_RANGE);
+}
+
+// FADEC_DMD: fused E2E + raw decode against vsv_e2e_check + vsv_codec_decode_dmd (the generated
+// unpack), at the signal limits and for every E2E outcome.
+namespace {
+vsv_can_frame_t dmd_frame(uint8_t mode, uint32_t raw, uint8_t counter) {
+  vsv_can_frame_t f{};
+  f.id = VSV_CODEC_ID_DMD;
+  f.dlc = 8;
+  vsv_dbc_fadec_dmd_t m{};
+  m.mode_request = mode;
+  m.pos_demand = raw;
+  EXPECT_EQ(vsv_dbc_fadec_dmd_pack(f.data, &m, 8), 8);
+  vsv_e2e_tx_t tx{counter};
+  EXPECT_EQ(vsv_e2e_protect(&tx, VSV_CODEC_DATA_ID(VSV_CODEC_ID_DMD), &f), VSV_OK);
+  return f;
+}
+void expect_dmd_same_as_generic(uint8_t md, vsv_e2e_rx_t *rg, vsv_e2e_rx_t *rf,
+                                const vsv_can_frame_t &f) {
+  vsv_e2e_rx_config_t cfg{VSV_CODEC_DATA_ID(VSV_CODEC_ID_DMD), VSV_CODEC_DLC, md};
+  const int32_t ge = vsv_e2e_check(&cfg, rg, &f);
+  vsv_codec_dmd_t g{};
+  const int32_t grc = VSV_E2E_ACCEPTED(ge) ? vsv_codec_decode_dmd(&f, &g) : VSV_E_FRAME;
+  vsv_codec_dmd_raw_t v{};
+  int32_t e2e = -999;
+  const int32_t rc = vsv_codec_rx_dmd_raw(md, rf, &f, &e2e, &v);
+  EXPECT_EQ(rc, grc);
+  EXPECT_EQ(e2e, ge);
+  EXPECT_EQ(std::memcmp(rf, rg, sizeof *rf), 0);
+  if (rc == VSV_OK) {
+    EXPECT_EQ(v.mode_request, g.mode_request);
+    const float d = VSV_CODEC_POS_M(v.demand_raw);
+    EXPECT_EQ(std::memcmp(&d, &g.demand_m, 4), 0);
+  }
+}
+}  // namespace
+
+TEST(CodecRawPath, DmdFusedEqualsGeneric) {
+  for (uint32_t raw : {0u, 1u, 7500000u, 14999999u, 15000000u, 15000001u, 0xFFFFFFu}) {
+    for (uint8_t mode = 0; mode < 16; ++mode) {
+      vsv_e2e_rx_t rg{}, rf{};
+      expect_dmd_same_as_generic(3, &rg, &rf, dmd_frame(mode, raw, 4));
+    }
+  }
+  for (uint8_t md = 1; md <= 14; ++md) {
+    for (uint8_t delta = 0; delta < 16; ++delta) {
+      vsv_e2e_rx_t rg{}, rf{};
+      expect_dmd_same_as_generic(md, &rg, &rf, dmd_frame(1, 5000000u, 5));
+      expect_dmd_same_as_generic(md, &rg, &rf, dmd_frame(1, 5000001u, uint8_t((5 + delta) & 15)));
+    }
+  }
+  vsv_can_frame_t bad = dmd_frame(1, 5000000u, 5);
+  bad.data[3] ^= 0x20u;
+  vsv_can_frame_t shortf = dmd_frame(1, 5000000u, 5);
+  shortf.dlc = 7;
+  for (const vsv_can_frame_t *f : {&bad, &shortf}) {
+    vsv_e2e_rx_t rg{}, rf{};
+    expect_dmd_same_as_generic(3, &rg, &rf, *f);
+  }
+  vsv_e2e_rx_t rx{};
+  vsv_codec_dmd_raw_t v{};
+  int32_t e2e = 0;
+  const vsv_can_frame_t f = dmd_frame(1, 1u, 0);
+  EXPECT_EQ(vsv_codec_rx_dmd_raw(3, nullptr, &f, &e2e, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_dmd_raw(3, &rx, nullptr, &e2e, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_dmd_raw(3, &rx, &f, nullptr, &v), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_dmd_raw(3, &rx, &f, &e2e, nullptr), VSV_E_NULL);
+  EXPECT_EQ(vsv_codec_rx_dmd_raw(0, &rx, &f, &e2e, &v), VSV_E_FRAME);
+  EXPECT_EQ(e2e, VSV_E_CONFIG_BASE - VSV_E2E_FIELD_MAX_DELTA);
+}
+
+// VSV_STATUS written byte by byte = the generated pack + vsv_e2e_protect, at the field limits.
+TEST(CodecRawPath, StatusEncodeEqualsGeneratedPack) {
+  int n = 0;
+  for (uint32_t status : {0u, 1u, 0xFFFFFFFFu, 0x80000000u, 0x12345678u, 0x0001FFFFu}) {
+    for (uint16_t tick : {uint16_t(0), uint16_t(1), uint16_t(0x8000), uint16_t(0xFFFF)}) {
+      for (uint8_t mode = 0; mode <= 3; ++mode) {
+        for (uint8_t c : {uint8_t(0), uint8_t(7), uint8_t(15), uint8_t(16)}) {
+          vsv_codec_status_t in{tick, mode, status};
+          vsv_e2e_tx_t tx{c};
+          vsv_can_frame_t f{};
+          std::memset(&f, 0xA5, sizeof f);
+          const int32_t rc = vsv_codec_encode_status(&in, &tx, &f);
+          if (mode > VSV_CODEC_MODE_MAX || c > 15) {
+            EXPECT_EQ(rc, VSV_E_RANGE);
+            EXPECT_EQ(tx.counter, c);
+            continue;
+          }
+          ASSERT_EQ(rc, VSV_OK);
+          vsv_can_frame_t g{};
+          g.id = VSV_CODEC_ID_STATUS;
+          g.dlc = 8;
+          vsv_dbc_vsv_status_t m{};
+          m.mode = mode;
+          m.tick = tick;
+          m.status_word = status;
+          ASSERT_EQ(vsv_dbc_vsv_status_pack(g.data, &m, 8), 8);
+          vsv_e2e_tx_t tg{c};
+          ASSERT_EQ(vsv_e2e_protect(&tg, VSV_CODEC_DATA_ID(VSV_CODEC_ID_STATUS), &g), VSV_OK);
+          EXPECT_EQ(f.id, g.id);
+          EXPECT_EQ(f.dlc, g.dlc);
+          EXPECT_EQ(std::memcmp(f.data, g.data, 8), 0) << "status " << status << " mode " << int(mode);
+          EXPECT_EQ(tx.counter, tg.counter);
+          ++n;
+        }
+      }
+    }
+  }
+  EXPECT_GT(n, 200);
 }

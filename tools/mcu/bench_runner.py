@@ -13,6 +13,7 @@ OUT_SIZE = 4 * 3 + 4 * 12 + 4 + 4 * 2 + 4 * 2 + 2 * 8   # sizeof(vsv_bench_out_t
 IN_ADDR, OUT_ADDR = SCRATCH_BASE, SCRATCH_BASE + 0x100
 NODE_FUNCS = ("vsv_node_on_frame", "vsv_node_tick")
 STANDIN_NODE_FUNCS = ("vsv_app_on_frame", "vsv_app_tick")
+CTRL_STEP_FUNCS = ("vsv_controller_step", "vsv_controller_q_step")
 
 
 def node_funcs(emu: McuEmulator) -> tuple[str, ...]:
@@ -43,8 +44,12 @@ def run_node(emu: McuEmulator, law: str, inp: Inputs):
     rc = emu.call("vsv_bench_node_init", (LAWS[law],)).r0
     if rc != 0:
         raise EmuError(f"vsv_bench_node_init({law}) returned {rc}")
-    watch = node_funcs(emu)
-    outs, counts = [], {"node_tick": [], "bench_total": [], "stack_bytes": []}
+    node = node_funcs(emu)
+    # the controller step inside the node tick (float or fixed binding), to report the node's
+    # own share: node_only = node tick - the controller step's inclusive count
+    ctrl = next((f for f in CTRL_STEP_FUNCS if f in emu.elf.symbols), None)
+    watch = node + ((ctrl,) if ctrl else ())
+    outs, counts = [], {"node_tick": [], "node_only": [], "bench_total": [], "stack_bytes": []}
     for k in range(len(inp)):
         emu.write(IN_ADDR, inp.packed(k))
         rc = emu.call("vsv_bench_node_prepare", (IN_ADDR,)).r0
@@ -54,7 +59,9 @@ def run_node(emu: McuEmulator, law: str, inp: Inputs):
             r = emu.call("vsv_bench_node_run", (OUT_ADDR,), watch=watch)
         counts["stack_bytes"].append(probe.used_bytes)
         outs.append(emu.read(OUT_ADDR, OUT_SIZE))
-        counts["node_tick"].append(sum(sum(r.inclusive.get(w, [])) for w in watch))
+        total = sum(sum(r.inclusive.get(w, [])) for w in node)
+        counts["node_tick"].append(total)
+        counts["node_only"].append(total - (sum(r.inclusive.get(ctrl, [])) if ctrl else 0))
         counts["bench_total"].append(r.total)
     return outs, counts
 

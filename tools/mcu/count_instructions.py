@@ -12,7 +12,9 @@ inputs row by row and counts executed instructions inclusively per function:
   node tick        = vsv_node_on_frame (each sensor frame: decode + E2E check) +
                      vsv_node_tick (law + encode the command); frames the plant would send are
                      prepared outside the count. Tick 0 activates the node (controller init)
-                     and is printed apart from the min/median/max of the ticks after it.
+                     and is printed apart from the min/median/max of the ticks after it;
+    node only      = the same tick minus the vsv_controller_step it contains (per tick): the
+                     node's and the codec's own share (set_demand / init included when they run).
 This is a benchmark (prints figures, never fails on a target); instructions are not cycles.
 
 --profile LAW adds a per-function attribution for that law (exclusive: each executed
@@ -185,6 +187,9 @@ def main(argv=None) -> int:
                                 "function": "on_frame+tick", "stats": stats(c["node_tick"][1:] or c["node_tick"]),
                                 "activation_tick": c["node_tick"][0],
                                 "measured_stack_bytes": max(c["stack_bytes"])})
+                results.append({"core": core, "what": "  node only", "law": law, "app": info["app"],
+                                "function": "tick - controller step",
+                                "stats": stats(c["node_only"][1:] or c["node_only"])})
     except (BuildError, ElfError, EmuError, InputError) as e:
         print(f"count_instructions: error: {e}", file=sys.stderr)
         return 2

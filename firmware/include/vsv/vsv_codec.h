@@ -249,6 +249,14 @@ typedef struct {
  *  (bytes read directly, no generated unpack, no float); *out written only on VSV_OK. */
 int32_t vsv_codec_decode_dmd_raw(const vsv_can_frame_t *frame, vsv_codec_dmd_raw_t *out);
 
+/** Fused E2E check + raw decode of FADEC_DMD, for a frame whose id the caller has matched to
+ *  FADEC_DMD: exactly vsv_e2e_check(cfg = {VSV_CODEC_DATA_ID(0x0B0), 8, max_delta_counter},
+ *  rx, frame) followed, for an accepted frame, by vsv_codec_decode_dmd_raw; results and rx
+ *  updates as vsv_codec_rx_sensor_raw's. Integer only. */
+int32_t vsv_codec_rx_dmd_raw(uint8_t max_delta_counter, vsv_e2e_rx_t *rx,
+                             const vsv_can_frame_t *frame, int32_t *e2e_status,
+                             vsv_codec_dmd_raw_t *out);
+
 /** Raw -> float, the expressions of the generic decoders (bit-identical to them). Macros, not
  *  functions: a float-free build (-mgeneral-regs-only, the fixed-point node) includes this
  *  header too. */

@@ -69,11 +69,22 @@
  * controller's (vsv_controller.h), 201.. the node's (VSV_NODE_F_*). vsv_node_config_field_name
  * names either.
  *
- * Cost: vsv_node_on_frame O(1): a sensor frame goes through the codec's fused E2E check +
- * decode (vsv_codec_rx_sensor: 7 CRC table look-ups from the data ID's CRC state, no generic
- * unpack), FADEC_DMD through vsv_e2e_check + vsv_codec_decode_dmd. vsv_node_tick O(1): one
- * vsv_controller_step (+ set_demand / init on changes), VSV_CMD by vsv_codec_encode_cmd_fast,
- * VSV_STATUS by vsv_codec_encode_status. No heap, no recursion, no loops except over the 3
+ * Controller binding (vsv_node_ctl.h): the node is compiled against the float controller
+ * (vsv_controller.h; library vsv_node) or, with VSV_NODE_FIXED=1, the fixed-point one
+ * (vsv_controller_q.h; library vsv_node_q, no floating point at all). The binding fixes the
+ * types of cfg.ctrl, st.ctrl, st.demand_m / demand_applied_m / u_last_v (float m / V, or
+ * Q0.31 m / Q14.17 V), out.u_v and out.ctrl; every rule of this file holds for both (a NaN
+ * cannot reach the fixed controller: the frames carry integers, and out-of-range raw values are
+ * decode errors as above).
+ *
+ * Cost: vsv_node_on_frame O(1): a sensor frame goes through the codec's fused E2E check + raw
+ * decode, inlined (vsv_codec_inline.h: 7 CRC table look-ups from the data ID's CRC state, the
+ * counter rule, the 24-bit value range-checked), straight into its sample; FADEC_DMD the same
+ * way (vsv_codec_rx_dmd_raw's body). vsv_node_tick O(1): the set is converted to the
+ * binding's measurements when it is taken (float: raw / per-unit, bit-identical to the generic
+ * decoders; fixed: exact integer scaling, vsv_codec_pos_q31 & co.), the mode logic is skipped on
+ * the usual ACTIVE tick, one controller step (+ set_demand / init on changes), VSV_CMD written
+ * byte by byte (vsv_codec_put_cmd), VSV_STATUS too (vsv_codec_put_status). No heap, no recursion, no loops except over the 3
  * sensors / 4 receivers (init, resets) and <= 8 bytes. Measured on Cortex-M4F (-Os, unicorn,
  * tools/mcu): ~160 instructions per sensor frame in vsv_node_on_frame, vsv_node_tick ~290 +
  * vsv_controller_step (~1,110 per tick in all with the HTI law, ~1,350 with RC; docs/mcu.md);
@@ -141,12 +152,14 @@ enum {
 
 /** Node configuration (const, caller-owned). */
 typedef struct {
-  vsv_node_ctl_config_t ctrl;     /**< the controller of the binding (vsv_node_ctl.h):
-                                       vsv_controller_config_t or vsv_controller_q_config_t */
   uint16_t sensor_timeout_ticks;  /**< N: held ticks before FAILSAFE, 0..1000 */
   uint16_t fadec_timeout_ticks;   /**< M: silent ticks before FAILSAFE, 0 (off)..60000 */
   uint8_t status_period_ticks;    /**< VSV_STATUS period [ticks], 1..255 */
   uint8_t max_delta_counter;      /**< E2E: largest accepted counter jump, 1..14 */
+  vsv_node_ctl_config_t ctrl;     /**< the controller of the binding (vsv_node_ctl.h):
+                                       vsv_controller_config_t or vsv_controller_q_config_t
+                                       (last: the node's fields stay at small offsets, short
+                                       loads on the Cortex-M0+) */
 } vsv_node_config_t;
 
 /** Defaults at a 1 ms tick: N = 5 (5 ms hold), M = 50 (the FADEC sends every 10 ms: 5
@@ -161,12 +174,10 @@ typedef struct {
 enum { VSV_NODE_SENSOR_POS = 0, VSV_NODE_SENSOR_FORCE = 1, VSV_NODE_SENSOR_SPEED = 2,
        VSV_NODE_SENSOR_COUNT = 3, VSV_NODE_RX_DMD = 3, VSV_NODE_RX_COUNT = 4 };
 
-/** Latest accepted frame of one sensor. */
+/** Latest accepted frame of one sensor: its raw value (the DBC integer, range-checked by the
+ *  codec; converted by the binding when the set is taken), Tick and SensorFault. */
 typedef struct {
-  int32_t raw;      /**< the DBC raw value (range-checked); converted when the set is taken */
-  uint16_t tick;    /**< its Tick */
-  uint8_t fresh;    /**< 1: accepted since the last consumed set */
-  uint8_t fault;    /**< its SensorFault */
+  vsv_codec_sensor_raw_t v;
 } vsv_node_sample_t;
 
 /** Diagnostic counters (saturating). */
@@ -177,37 +188,41 @@ typedef struct {
   uint32_t ticks_held;       /**< ticks with a held command */
 } vsv_node_counters_t;
 
-/** Node state (caller-owned; initialise with vsv_node_init). Only the node writes it. */
+/** Node state (caller-owned; initialise with vsv_node_init). Only the node writes it. Field
+ *  order: bytes, the samples, halfwords, words, then the controller's state, so every node
+ *  field is within the short load/store offsets of the Cortex-M0+ (bytes < 32, halfwords < 64,
+ *  words < 128). */
 typedef struct {
-  vsv_node_ctl_state_t ctrl;                     /**< the binding's controller state */
-  vsv_e2e_rx_config_t rx_cfg[VSV_NODE_RX_COUNT]; /**< E2E receivers: set by init */
-  vsv_e2e_rx_t rx[VSV_NODE_RX_COUNT];            /**< E2E receiver states */
+  uint8_t mode;              /**< vsv_node_mode_t */
+  uint8_t prev_mode;         /**< mode of the previous tick */
+  uint8_t mode_request;      /**< VSV_CODEC_MODE_REQ_* of the last FADEC_DMD */
+  uint8_t set_mask;          /**< bit i: sensor i accepted since the last consumed set, with
+                                  SensorFault 0 (a set is complete at 0x7) */
+  uint8_t has_last_set;
+  uint8_t has_demand;        /**< a FADEC_DMD was accepted since init */
+  uint8_t dmd_fresh;         /**< a FADEC_DMD was accepted since the last tick */
+  uint8_t drive_last;        /**< DriveEnable of the last command sent */
+  uint8_t status_countdown;  /**< ticks until the next periodic VSV_STATUS */
   vsv_e2e_tx_t tx_cmd;
   vsv_e2e_tx_t tx_status;
+  vsv_e2e_rx_t rx[VSV_NODE_RX_COUNT];            /**< E2E receiver states */
   vsv_node_sample_t sample[VSV_NODE_SENSOR_COUNT];
-  vsv_node_pos_t demand_m;         /**< last demand received from the FADEC (float m or
-                                        Q0.31 m: vsv_node_pos_t) */
-  vsv_node_pos_t demand_applied_m; /**< demand last accepted by the controller */
-  vsv_node_volt_t u_last_v;        /**< voltage of the last command sent (float V or Q14.17) */
-  uint32_t ctrl_status_acc;  /**< controller status bits since the last VSV_STATUS */
-  uint32_t events;           /**< node EVENT bits since the last VSV_STATUS */
-  uint32_t failsafe_cause;   /**< SENSOR_TIMEOUT / FADEC_TIMEOUT / CTRL_ERROR while FAILSAFE */
-  vsv_node_counters_t counters;
   uint16_t last_set_tick;    /**< Tick of the last consumed set */
   uint16_t cmd_tick;         /**< Tick of the last VSV_CMD sent */
   uint16_t missed_ticks;     /**< consecutive ticks without a valid set (ACTIVE) */
   uint16_t fadec_silent_ticks; /**< consecutive ticks without an accepted FADEC_DMD */
-  uint8_t has_last_set;
-  uint8_t has_demand;        /**< a FADEC_DMD was accepted since init */
-  uint8_t dmd_fresh;         /**< a FADEC_DMD was accepted since the last tick */
-  uint8_t mode_request;      /**< VSV_CODEC_MODE_REQ_* of the last FADEC_DMD */
-  uint8_t mode;              /**< vsv_node_mode_t */
-  uint8_t prev_mode;         /**< mode of the previous tick */
-  uint8_t drive_last;        /**< DriveEnable of the last command sent */
-  uint8_t status_countdown;  /**< ticks until the next periodic VSV_STATUS */
+  uint32_t magic;
+  uint32_t events;           /**< node EVENT bits since the last VSV_STATUS */
+  uint32_t ctrl_status_acc;  /**< controller status bits since the last VSV_STATUS */
+  uint32_t failsafe_cause;   /**< SENSOR_TIMEOUT / FADEC_TIMEOUT / CTRL_ERROR while FAILSAFE */
   int32_t last_rx_result;    /**< result of the last vsv_node_on_frame (tests, diagnostics) */
   int32_t last_e2e;          /**< vsv_e2e_check result of the last checked frame */
-  uint32_t magic;
+  vsv_node_pos_t demand_m;         /**< last demand received from the FADEC (float m or
+                                        Q0.31 m: vsv_node_pos_t) */
+  vsv_node_pos_t demand_applied_m; /**< demand last accepted by the controller */
+  vsv_node_volt_t u_last_v;        /**< voltage of the last command sent (float V or Q14.17) */
+  vsv_node_counters_t counters;
+  vsv_node_ctl_state_t ctrl;       /**< the binding's controller state (last: see above) */
 } vsv_node_state_t;
 
 /** What one tick produced. */

@@ -14,8 +14,8 @@
  *    float [m] / [V], or Q0.31 m / Q14.17 V (vsv_q_scaling.h);
  *  - how the node turns the sensor frames' raw DBC integers into measurements (float: the
  *    codec's raw / per_unit, bit-identical to the generic decoders; fixed: the exact integer
- *    scalings vsv_codec_pos_q31 & co., no float at all) and how VSV_CMD is encoded
- *    (vsv_codec_encode_cmd_fast from volts, vsv_codec_encode_cmd_q from Q14.17).
+ *    scalings vsv_codec_pos_q31 & co., no float at all) and how VSV_CMD is written (the frame
+ *    of vsv_codec_encode_cmd_fast from volts, of vsv_codec_encode_cmd_q from Q14.17).
  * Every function here is a static inline forwarding to the controller or the codec.
  */
 #ifndef VSV_NODE_CTL_H
@@ -24,6 +24,7 @@
 #include <stdint.h>
 
 #include "vsv/vsv_codec.h"
+#include "vsv/vsv_codec_inline.h"
 #include "vsv/vsv_common.h"
 
 #ifndef VSV_NODE_FIXED
@@ -90,14 +91,12 @@ static inline void vsv_node_ctl_sanitize(vsv_node_volt_t *u, uint8_t *drive) {
   (void)u;
   (void)drive;
 }
-/** Encodes VSV_CMD (the voltage is always in range: |u| <= u_max <= 300 V). */
-static inline int32_t vsv_node_ctl_encode_cmd(uint16_t tick, uint8_t drive, vsv_node_volt_t u,
-                                              vsv_e2e_tx_t *tx, vsv_can_frame_t *f) {
-  vsv_codec_cmd_q_t c;
-  c.tick = tick;
-  c.drive_enable = drive;
-  c.u_q17 = u;
-  return vsv_codec_encode_cmd_q(&c, tx, f);
+/** Writes VSV_CMD: the frame vsv_codec_encode_cmd_q writes (|u| <= u_max <= 300 V: never
+ *  saturated; a larger value would be). */
+static inline void vsv_node_ctl_put_cmd(uint16_t tick, uint8_t drive, vsv_node_volt_t u,
+                                        vsv_e2e_tx_t *tx, vsv_can_frame_t *f) {
+  uint8_t sat = 0u;
+  vsv_codec_put_cmd(tick, drive, (uint32_t)vsv_codec_volt_raw_from_q17(u, &sat), tx, f);
 }
 
 #else
@@ -148,14 +147,12 @@ static inline void vsv_node_ctl_sanitize(vsv_node_volt_t *u, uint8_t *drive) {
     *drive = 0u;
   }
 }
-/** Encodes VSV_CMD (u not NaN: vsv_node_ctl_sanitize first). */
-static inline int32_t vsv_node_ctl_encode_cmd(uint16_t tick, uint8_t drive, vsv_node_volt_t u,
-                                              vsv_e2e_tx_t *tx, vsv_can_frame_t *f) {
-  vsv_codec_cmd_t c;
-  c.tick = tick;
-  c.drive_enable = drive;
-  c.u_v = u;
-  return vsv_codec_encode_cmd_fast(&c, tx, f);
+/** Writes VSV_CMD: the frame vsv_codec_encode_cmd_fast writes (u not NaN:
+ *  vsv_node_ctl_sanitize first; outside +-300 V saturates). */
+static inline void vsv_node_ctl_put_cmd(uint16_t tick, uint8_t drive, vsv_node_volt_t u,
+                                        vsv_e2e_tx_t *tx, vsv_can_frame_t *f) {
+  uint8_t sat = 0u;
+  vsv_codec_put_cmd(tick, drive, (uint32_t)vsv_codec_volt_to_raw(u, &sat), tx, f);
 }
 #endif
 
