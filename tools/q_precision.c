@@ -356,7 +356,7 @@ static void row_isqrt(void) {
 
 /* ---------------------------------------------------------------- M0+ fast paths */
 static void row_fast(void) {
-  double w_fast = 0.0, w_q15 = 0.0, w_sin15 = 0.0, w_sinc = 0.0;
+  double w_fast = 0.0, w_q15 = 0.0, w_sin15 = 0.0, w_sinc = 0.0, w_cos15 = 0.0;
   long n_fast = 0, n_q15 = 0, n_sin = 0;
   uint32_t i, s;
   for (s = 0; s <= 46u; s++) {
@@ -389,6 +389,8 @@ static void row_fast(void) {
     double xr = ldexp((double)x, -31);
     double e = fabs((double)vsv_q_sin_hpi_q15(x) - ldexp(sin(1.5707963267948966 * xr), 15));
     if (e > w_sin15) w_sin15 = e;
+    e = fabs((double)vsv_q_cos_hpi_q15(x) - ldexp(cos(1.5707963267948966 * xr), 15));
+    if (e > w_cos15) w_cos15 = e;
     if (xr != 0.0) {
       e = fabs((double)vsv_q_sinc_hpi_q14(x) - ldexp(sin(1.5707963267948966 * xr) / xr, 14));
       if (e > w_sinc) w_sinc = e;
@@ -401,6 +403,8 @@ static void row_fast(void) {
           n_sin, w_sin15, ldexp(1.0, -15));
   add_row("sinc_hpi_q14", "vsv_q_sinc_hpi_q14", "Q31 (x in [-1;1))", "Q14 sin(pi/2 x)/x", "1",
           n_sin, w_sinc, ldexp(1.0, -14));
+  add_row("cos_hpi_q15", "vsv_q_cos_hpi_q15", "Q31 (x in [-1;1))", "Q15 cos(pi/2 x)", "1",
+          n_sin, w_cos15, ldexp(1.0, -15));
 }
 
 /* ---------------------------------------------------------------- signals */

@@ -32,3 +32,12 @@ if(NOT CMAKE_CROSSCOMPILING AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vsv_q_conver
   endif()
   vsv_firmware_flags(vsv_law_q_convert)
 endif()
+
+# The per-tick RC step on the MCU: GCC's temporary-expression replacement (TER) lengthens the
+# live ranges of the ~30 inlined products, and Thumb-1 has 8 low registers: -fno-tree-ter
+# spills less (-Os: 1119 -> 1060 instructions per tick, 2.6 KiB instead of 2.7 KiB;
+# docs/fixed-point.md). Integer code: the results do not depend on it (bit-exact replays).
+if(CMAKE_CROSSCOMPILING AND CMAKE_C_COMPILER_ID STREQUAL "GNU" AND
+   EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vsv_rc_q.c")
+  set_source_files_properties(vsv_rc_q.c PROPERTIES COMPILE_OPTIONS "-fno-tree-ter")
+endif()

@@ -226,6 +226,10 @@ int32_t vsv_q_sinc_hpi_q14(int32_t x_q31) {
   return vsv_q_sinc_hpi_q14_x15(vsv_q_abs(x_q31) >> 16); /* Q15, 0..32767 */
 }
 
+int32_t vsv_q_cos_hpi_q15(int32_t x_q31) {
+  return vsv_q_cos_hpi_q15_x15(vsv_q_abs(x_q31) >> 16);
+}
+
 int32_t vsv_q_sin_hpi_q15(int32_t x_q31) {
   const int32_t r = vsv_q_sin_hpi_q15_x15(vsv_q_abs(x_q31) >> 16);
   return (x_q31 < 0) ? -r : r;

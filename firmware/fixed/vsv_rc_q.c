@@ -111,6 +111,8 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
   st->u_prev = 0;
   st->started = 0u;
   st->diag = z;
+  st->diag.rho[0] = cfg->rho1;
+  st->diag.rho[1] = cfg->rho2;
   st->magic = VSV_RC_Q_MAGIC;
   return VSV_OK;
 }
@@ -121,6 +123,17 @@ int32_t vsv_rc_q_init(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st) {
  * rho sigma = (rho sigma) P(sigma^2) with P = sin(pi/2 s)/s in Q14; for a signal rho
  * (loop 3) pass rho_sigma = 0 and use_q15 = 1: rho sin15(sigma) (absolute error ~3e-5 rho,
  * which goes straight to the voltage there, nothing amplifies it). */
+/* x w / 2^15 for |w| <= 32767 (a Q15 sine): exactly vsv_q_mul_q15(x, w), whose saturation
+ * cannot trigger in that domain (|x w / 2^15| <= 2^31 (1 - 2^-15) even for x = INT32_MIN),
+ * so the tests are left out */
+static inline VSV_Q_ALWAYS_INLINE int32_t mul_q15_nc(int32_t x, int32_t w) {
+  const int32_t hi = (x >> 16) * w;
+  const int32_t lo = (int32_t)((uint32_t)x & 0xFFFFu) * w;
+  const int32_t q = hi + (lo >> 16);                                        /* floor(x w / 2^16) */
+  const int32_t r = (int32_t)((((uint32_t)lo & 0xFFFFu) + 0x4000u) >> 15); /* 0..2 */
+  return 2 * q + r;
+}
+
 /* |sigma| in Q15 (0..32767) for |sigma| <= 1 (Q28): |sigma 2^3| >> 16, the top 16 bits the
  * Q31 sines use (sigma = +-1 gives 32767, as the saturated Q31 argument did) */
 static inline VSV_Q_ALWAYS_INLINE int32_t sigma_x15(int32_t sigma) {
@@ -128,27 +141,39 @@ static inline VSV_Q_ALWAYS_INLINE int32_t sigma_x15(int32_t sigma) {
   return (ax > 32767) ? 32767 : ax;
 }
 
-static inline VSV_Q_ALWAYS_INLINE int32_t boundary(int32_t sigma, int32_t rho, int32_t rho_sigma,
-                                                   int use_q15) {
-  int32_t ax, w;
+/* Loops 1, 2 (constant rho): g_rho_s is the gain rho (sigma Q28 -> Q(F+2)), applied only inside
+ * the layer. The products inside cannot reach INT32_MIN (|rho sigma| P / 2^16 < 2^30 as
+ * P <= 25736 < 2^15; |x w / 2^15| < 2^31 - 2^15 for |w| <= 32767), so the negations are plain. */
+static inline VSV_Q_ALWAYS_INLINE int32_t boundary_c(int32_t sigma, int32_t rho, vsv_q_g16_t g_rho_s) {
   if (sigma > SIGMA_ONE) return vsv_q_neg(rho);
   if (sigma < -SIGMA_ONE) return rho;
-  ax = sigma_x15(sigma);
-  if (use_q15) {
-    w = vsv_q_sin_hpi_q15_x15(ax);
-    return vsv_q_neg(vsv_q_mul_q15(rho, (sigma < 0) ? -w : w));
-  }
-  return vsv_q_neg(vsv_q_mul_fast(rho_sigma, vsv_q_sinc_hpi_q14_x15(ax), 16u));
+  return -vsv_q_mul_fast(aph(g_rho_s, sigma), vsv_q_sinc_hpi_q14_x15(sigma_x15(sigma)), 16u);
 }
 
-/* cos(pi s / 2) = sin(pi/2 (1 - |s|)) inside the layer (Q15), 0 outside */
+/* Loop 3 (rho3 a signal): -rho sin15(sigma) */
+static inline VSV_Q_ALWAYS_INLINE int32_t boundary_v(int32_t sigma, int32_t rho) {
+  int32_t w;
+  if (sigma > SIGMA_ONE) return vsv_q_neg(rho);
+  if (sigma < -SIGMA_ONE) return rho;
+  w = vsv_q_sin_hpi_q15_x15(sigma_x15(sigma));
+  return -mul_q15_nc(rho, (sigma < 0) ? -w : w);
+}
+
+/* cos(pi s / 2) inside the layer (Q15, vsv_q_cos_hpi_q15), 0 outside */
 static inline VSV_Q_ALWAYS_INLINE int32_t boundary_cos(int32_t sigma) {
-  int32_t a;
   if (sigma > SIGMA_ONE || sigma < -SIGMA_ONE) return 0;
-  /* sin(pi/2 (1 - |sigma|)): the Q31 argument 2^31 - 8 |sigma| (saturated to INT32_MAX at
-   * sigma = 0) has the top 16 bits (2^28 - |sigma|) >> 13, capped at 32767 */
-  a = (SIGMA_ONE - ((sigma < 0) ? -sigma : sigma)) >> (VSV_QF_SIGMA - 15);
-  return vsv_q_sin_hpi_q15_x15((a > 32767) ? 32767 : a);
+  /* the even polynomial on the same Q15 |sigma| (and x^2) as loop 1's sine */
+  return vsv_q_cos_hpi_q15_x15(sigma_x15(sigma));
+}
+
+/* Sum / difference of two aph() products: no saturation needed. Proof: |k| <= 32767 and
+ * shift >= 16 give |x k / 2^shift| <= 2^31 32767 / 2^16 = 2^30 - 2^15, rounded <= 2^30 - 2^15 + 1,
+ * so |a +- b| < 2^31 for any inputs. (The wrapped add of the 32-bit words is the exact sum.) */
+static inline VSV_Q_ALWAYS_INLINE int32_t add_hh(int32_t a, int32_t b) {
+  return (int32_t)((uint32_t)a + (uint32_t)b);
+}
+static inline VSV_Q_ALWAYS_INLINE int32_t sub_hh(int32_t a, int32_t b) {
+  return (int32_t)((uint32_t)a - (uint32_t)b);
 }
 
 /* x 2^n, saturating (n constant at every call: two compares, no 64-bit arithmetic) */
@@ -176,7 +201,8 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
     if (den <= 0) return VSV_E_RANGE;
   }
   /* M0 = Bp v + ff = f0 + k (y - y0) + (Bp + c) v: formed once, used by d_meas and M */
-  m0 = add3(cfg->f0, aph(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)), aph(cfg->g_bpc_v, in->ydot));
+  m0 = vsv_q_add(cfg->f0, add_hh(aph(cfg->g_load_k, vsv_q_sub(in->y, cfg->load_y0)),
+                                 aph(cfg->g_bpc_v, in->ydot)));
 
   /* modelled rod acceleration (rigid fluid: y'' = G w') from the last applied voltage */
   a_model = 0;
@@ -184,7 +210,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
     /* the three terms in Q12.19 (4 bits coarser than a, 1.9e-6 m/s^2: the gains' shifts are
      * >= 16 with 3 bits of headroom, the non-saturating path), then one saturating x16 to
      * Q8.23 */
-    a_model = vsv_q_sub(vsv_q_sub(aph(cfg->g_am_u, st->u_prev), aph(cfg->g_am_w, in->omega)),
+    a_model = vsv_q_sub(sub_hh(aph(cfg->g_am_u, st->u_prev), aph(cfg->g_am_w, in->omega)),
                         aph(cfg->g_am_x2, in->force));
     a_model = shl_sat(a_model, 4u);
     if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
@@ -201,27 +227,29 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   e_y = vsv_q_sub(in->y, in->ref.yd);
   e_v = vsv_q_sub(in->ydot, in->ref.yd_dot);
   /* sigma1's two terms in Q7.24 (shifts >= 16 with headroom), x16 (saturating) to Q3.28 */
-  s1 = shl_sat(vsv_q_add(aph(cfg->g_s1_ey, e_y), aph(cfg->g_s1_ev, e_v)), 4u);
-  u11 = boundary(s1, cfg->rho1, aph(cfg->g_rho1_s, s1), 0);
+  s1 = shl_sat(add_hh(aph(cfg->g_s1_ey, e_y), aph(cfg->g_s1_ev, e_v)), 4u);
+  u11 = boundary_c(s1, cfg->rho1, cfg->g_rho1_s);
   cos1 = boundary_cos(s1);
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
    * part: feedforward m yd'' plus loop-1 feedback). In integers (M + A) - M == A exactly, so
    * loop 2 uses A itself (the float law forms u1 - M). The feedback gains are merged:
    * -k11 x11 - beta1 2 p12 x11 = g_fb_ey e_y, the same for x12. */
-  aa = add3(aph(cfg->g_m_acc, in->ref.yd_ddot), aph(cfg->g_fb_ey, e_y), aph(cfg->g_fb_ev, e_v));
+  aa = vsv_q_add(add_hh(aph(cfg->g_m_acc, in->ref.yd_ddot), aph(cfg->g_fb_ey, e_y)),
+                 aph(cfg->g_fb_ev, e_v));
   aa = vsv_q_add(aa, u11);
   u1 = vsv_q_add(vsv_q_add(m0, dhat), aa);
 
   /* analytic A' (known part): x11' = x12, x12' = m (y'' - yd''), y'' = a_model, dhat' = 0 */
   edd = vsv_q_sub(a_model, in->ref.yd_ddot);
-  t_s = vsv_q_mul_q15(vsv_q_add(aph(cfg->g_sl_ev, e_v), aph(cfg->g_sl_edd, edd)), cos1);
-  a_dot = add3(aph(cfg->g_jerk, in->ref.yd_dddot), aph(cfg->g_ad_ev, e_v), aph(cfg->g_ad_edd, edd));
+  t_s = mul_q15_nc(add_hh(aph(cfg->g_sl_ev, e_v), aph(cfg->g_sl_edd, edd)), cos1);
+  a_dot = vsv_q_add(add_hh(aph(cfg->g_jerk, in->ref.yd_dddot), aph(cfg->g_ad_ev, e_v)),
+                    aph(cfg->g_ad_edd, edd));
   a_dot = vsv_q_sub(a_dot, t_s);
 
   /* ---- loop 2: force error -> rod-force target f2 -> virtual speed rate u2' ---- */
   z2 = vsv_q_sub(in->force, u1);
   s2 = aph(cfg->g_s2_z2, z2);
-  u12 = boundary(s2, cfg->rho2, aph(cfg->g_rho2_s, s2), 0);
+  u12 = boundary_c(s2, cfg->rho2, cfg->g_rho2_s);
   u22 = aph(cfg->g_u22_z2, z2);
   /* f2 = A + (T/2) A' + u12 + u22 (midpoint rule of the float law) */
   f2 = add3(aa, aph(cfg->g_half_t_u1d, a_dot), vsv_q_add(u12, u22));
@@ -233,12 +261,13 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* u_known's four terms in Q20.11 V (4.9e-4 V, 25x finer than the 12 mV one LSB of f2 is
    * worth here; shifts >= 16 with headroom, the non-saturating path), then one saturating
    * x64 to Q14.17 */
-  u_known = add3(aph(cfg->g_uk_w, in->omega), aph(cfg->g_uk_u2d, u2_dot), aph(cfg->g_uk_x2, in->force));
+  u_known = vsv_q_add(add_hh(aph(cfg->g_uk_w, in->omega), aph(cfg->g_uk_u2d, u2_dot)),
+                      aph(cfg->g_uk_x2, in->force));
   u_known = shl_sat(vsv_q_sub(u_known, aph(cfg->g_uk_z3, z3)), 6u);
   rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
   t3 = aph(cfg->g_t3_z3, z3);
   s3 = vsv_q_mul(t3, rho3, (uint32_t)(VSV_QF_RECIP_V - 2 + VSV_QF_VOLT_V - VSV_QF_SIGMA)); /* t3 Q21 */
-  u13 = boundary(s3, rho3, 0, 1);
+  u13 = boundary_v(s3, rho3);
   u = vsv_q_add(u_known, u13);
   if (is_sat(u)) return VSV_E_RANGE;
 
@@ -247,9 +276,9 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   /* u2 += T u2' - T (km/Ja)(u - clip u): the anti-windup term is one gain V -> rad/s, and
    * zero (skipped) while u is inside the limits */
   u2n = vsv_q_add(st->u2, aph(cfg->g_t_u2d, u2_dot));
-  du = vsv_q_sub(u, u_sat);
+  du = sub_hh(u, u_sat); /* |u - clip(u)| <= |u|: exact */
   if (du != 0) u2n = vsv_q_sub(u2n, aph(cfg->g_u2_du, du));
-  dhn = vsv_q_add(st->dhat, ap(cfg->g_twl, vsv_q_sub(d_meas, dhat)));
+  dhn = vsv_q_add(dhat, ap(cfg->g_twl, vsv_q_sub(d_meas, dhat)));
   if (is_sat(u2n) || is_sat(dhn)) return VSV_E_RANGE;
   st->u2 = u2n;
   st->dhat = dhn;
@@ -259,15 +288,13 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   st->diag.a_model = a_model;
   st->diag.a_dot = a_dot;
   st->diag.ydot = in->ydot;
-  st->diag.u2 = st->u2;
+  st->diag.u2 = u2n;
   st->diag.z2 = z2;
   st->diag.z3 = z3;
   st->diag.sigma[0] = s1;
   st->diag.sigma[1] = s2;
   st->diag.sigma[2] = s3;
-  st->diag.rho[0] = cfg->rho1;
-  st->diag.rho[1] = cfg->rho2;
-  st->diag.rho[2] = rho3;
+  st->diag.rho[2] = rho3; /* rho[0], rho[1] are the constants rho1, rho2 (set by init) */
   *u_out = u;
   return VSV_OK;
 }

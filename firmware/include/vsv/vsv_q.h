@@ -351,11 +351,32 @@ int32_t vsv_q_sinc_hpi_q14(int32_t x_q31);
  * Coefficients (Q14 C0, Q15 others): see vsv_q.c. 16x16 MULS only, no overflow
  * (|p x2| < 2^30 at every step). */
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sinc_hpi_q14_x15(int32_t ax) {
+  /* Horner, each step C + round(p x2 / 2^15) written as floor((p x2 + C 2^15 + 2^14) / 2^15)
+   * (the same value: C 2^15 is a multiple of 2^15), one constant per step; every partial sum
+   * stays in (-2^31, 2^31): |p x2| <= 21165 * 32768, |C 2^16| <= 25736 * 65536 */
   const int32_t x2 = (ax * ax + (1 << 14)) >> 15;
-  int32_t p = -142;                          /* C3, Q15 */
-  p = 2603 + ((p * x2 + (1 << 14)) >> 15);   /* C2 */
-  p = -21165 + ((p * x2 + (1 << 14)) >> 15); /* C1 */
-  return 25736 + ((p * x2 + (1 << 15)) >> 16); /* C0 (Q14); result Q14 in [1, pi/2] */
+  int32_t p = (-142 * x2 + (2603 * 32768 + (1 << 14))) >> 15;      /* C3 -> C2, Q15 */
+  p = (p * x2 + (-21165 * 32768 + (1 << 14))) >> 15;               /* C1 */
+  return (p * x2 + (25736 * 65536 + (1 << 15))) >> 16; /* C0 (Q14); result Q14 in [1, pi/2] */
+}
+/**
+ * cos(pi/2 x) for x in Q31 (top 16 bits used), result in Q15, in [0, 32767]: an even
+ * polynomial of degree 8 in x (degree 4 in x^2; Lawson-weighted least squares on [0, 1],
+ * approximation error 4.7e-8, coefficients rounded to Q15 and tuned on the integer grid),
+ * Horner in 16x16 MULS on the same x2 = round(ax^2 / 2^15) as vsv_q_sinc_hpi_q14_x15 (so the
+ * RC's loop 1 evaluates x^2 once for its sine and its cosine). Max error vs double: precision
+ * table (~2-3 LSB of Q15 incl. the 16-bit argument). Even: f(-x) == f(x) (x != INT32_MIN).
+ */
+int32_t vsv_q_cos_hpi_q15(int32_t x_q31);
+static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_cos_hpi_q15_x15(int32_t ax) {
+  /* C0..C4 = 32768, -40426, 8313, -684, 29 (Q15); partial sums within (-2^31, 2^31):
+   * |p x2| <= 40426 * 32768, C0 2^15 = 2^30 */
+  const int32_t x2 = (ax * ax + (1 << 14)) >> 15;
+  int32_t p = (29 * x2 + (-684 * 32768 + (1 << 14))) >> 15;
+  p = (p * x2 + (8313 * 32768 + (1 << 14))) >> 15;
+  p = (p * x2 + (-40426 * 32768 + (1 << 14))) >> 15;
+  p = (p * x2 + (32768 * 32768 + (1 << 14))) >> 15;
+  return (p > 32767) ? 32767 : (p < 0) ? 0 : p;
 }
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sin_hpi_q15_x15(int32_t ax) {
   const int32_t r = (ax * vsv_q_sinc_hpi_q14_x15(ax) + (1 << 13)) >> 14; /* Q15 */
