@@ -166,11 +166,14 @@ VSV_CODEC_INLINE int32_t vsv_codec_rx_sensor_inline(uint32_t sensor, uint8_t max
       return VSV_CODEC_E_RAW_RANGE;
     }
   } else {
-    value = (int32_t)((u & 0xFFFFFFu) ^ 0x800000u) - (int32_t)0x800000; /* sign-extend 24 */
-    /* |value| <= 8e6 (force and speed share the limit) */
-    if ((uint32_t)(value + VSV_CODEC_FORCE_RAW_MAX) > 2u * (uint32_t)VSV_CODEC_FORCE_RAW_MAX) {
+    /* two's complement 24 bits, biased by 2^23: b = value + 2^23 in 0..2^24-1; |value| <= 8e6
+     * (force and speed share the limit) <=> b - (2^23 - 8e6) <= 16e6, unsigned */
+    const uint32_t b = (u & 0xFFFFFFu) ^ 0x800000u;
+    if (b - (0x800000u - (uint32_t)VSV_CODEC_FORCE_RAW_MAX) >
+        2u * (uint32_t)VSV_CODEC_FORCE_RAW_MAX) {
       return VSV_CODEC_E_RAW_RANGE;
     }
+    value = (int32_t)b - (int32_t)0x800000;
   }
   out->raw = value;
   out->tick = (uint16_t)vsv_codec_le16(&d[2]);
@@ -241,7 +244,7 @@ VSV_CODEC_INLINE void vsv_codec_put_cmd(uint16_t tick, uint8_t drive_enable, uin
  * built with -mgeneral-regs-only where the core has an FPU) ---- */
 
 /** Rounds half away from zero, exact for |v| < 2^31 (v finite). */
-static inline int32_t vsv_codec_round(float v) {
+VSV_CODEC_INLINE int32_t vsv_codec_round(float v) {
   int32_t i;
   float frac;
   if (v >= 0.0f) {
@@ -279,10 +282,16 @@ static inline int32_t vsv_codec_to_raw(float x, float per_unit, float x_min, flo
   return r;
 }
 
-/** VSV_CMD voltage [V] -> raw 0.1 mV (as vsv_codec_encode_cmd: saturating at +-300 V). */
-static inline int32_t vsv_codec_volt_to_raw(float u_v, uint8_t *sat) {
-  return vsv_codec_to_raw(u_v, VSV_CODEC_VOLT_PER_V, VSV_CODEC_VOLT_MIN_V, VSV_CODEC_VOLT_MAX_V,
-                          -VSV_CODEC_VOLT_RAW_MAX, VSV_CODEC_VOLT_RAW_MAX, sat);
+/** VSV_CMD voltage [V] -> raw 0.1 mV: vsv_codec_to_raw(u_v, 1e4, -300, 300, -3e6, 3e6, sat)
+ *  (as vsv_codec_encode_cmd: saturating at +-300 V, u_v not NaN) without its final clamp, which
+ *  cannot act here: |u_v| <= 300 gives |fl(u_v 1e4)| <= fl(300 1e4) = 3e6 exactly (rounding is
+ *  monotonic), and rounding to an integer keeps that bound. */
+VSV_CODEC_INLINE int32_t vsv_codec_volt_to_raw(float u_v, uint8_t *sat) {
+  if (!(u_v <= VSV_CODEC_VOLT_MAX_V && u_v >= VSV_CODEC_VOLT_MIN_V)) {
+    *sat = 1u;
+    return (u_v > VSV_CODEC_VOLT_MAX_V) ? VSV_CODEC_VOLT_RAW_MAX : -VSV_CODEC_VOLT_RAW_MAX;
+  }
+  return vsv_codec_round(u_v * VSV_CODEC_VOLT_PER_V);
 }
 #endif /* VSV_CODEC_INTEGER_ONLY */
 

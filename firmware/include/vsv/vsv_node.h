@@ -84,11 +84,13 @@
  * binding's measurements when it is taken (float: raw / per-unit, bit-identical to the generic
  * decoders; fixed: exact integer scaling, vsv_codec_pos_q31 & co.), the mode logic is skipped on
  * the usual ACTIVE tick, one controller step (+ set_demand / init on changes), VSV_CMD written
- * byte by byte (vsv_codec_put_cmd), VSV_STATUS too (vsv_codec_put_status). No heap, no recursion, no loops except over the 3
- * sensors / 4 receivers (init, resets) and <= 8 bytes. Measured on Cortex-M4F (-Os, unicorn,
- * tools/mcu): ~160 instructions per sensor frame in vsv_node_on_frame, vsv_node_tick ~290 +
- * vsv_controller_step (~1,110 per tick in all with the HTI law, ~1,350 with RC; docs/mcu.md);
- * flash ~4.5 KiB for node + controller-role codec + E2E; state 364 bytes.
+ * byte by byte (vsv_codec_put_cmd), VSV_STATUS too (vsv_codec_put_status). No heap, no
+ * recursion, no loops except over the 3 sensors / 4 receivers (init, resets) and <= 8 bytes.
+ * Measured (-Os, unicorn, tools/mcu/count_instructions.py "node only" = node tick minus the
+ * controller step, RC, first 600 ticks of a SIL trace): Cortex-M4F float binding ~105
+ * instructions per sensor frame in vsv_node_on_frame (26 of them the CRC), ~530 per tick in
+ * all outside vsv_controller_step (was ~776 with the generic/fused-float path); state 108 bytes
+ * + the controller's state (vsv_controller_state_t or vsv_controller_q_state_t).
  * Thread safety: not re-entrant on one state; call on_frame and tick from the same context
  * (the port's main loop), never from an interrupt. Ownership: config and state caller-owned;
  * the config must stay unchanged between init and the last call.
