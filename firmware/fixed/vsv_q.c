@@ -1,6 +1,8 @@
 /* Fixed-point primitives (see vsv_q.h for the scaling and overflow behaviour of each). */
 #include "vsv/vsv_q.h"
 
+#include <stddef.h>
+
 /* The primitives rely on >> of a negative signed value being an arithmetic shift (GCC, Clang
  * and every ARM compiler define it so; C99 leaves it implementation-defined). */
 typedef char vsv_q_arith_shift_check[((-8 >> 1) == -4) ? 1 : -1];
@@ -162,16 +164,45 @@ vsv_q_gain_t vsv_q_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2) {
   return vsv_q_gain_norm((int64_t)g1.k * (int64_t)g2.k, (int32_t)g1.shift + (int32_t)g2.shift);
 }
 
+uint64_t vsv_q_udiv64_u32(uint64_t n, uint32_t d, uint32_t *rem) {
+  uint64_t q = 0u;
+  uint32_t r = 0u;
+  if (d == 0u) {
+    if (rem != NULL) *rem = 0u;
+    return 0u;
+  }
+  if (d < 0x10000u) {
+    int32_t i;
+    for (i = 3; i >= 0; i--) { /* r < d < 2^16: (r << 16) | digit < 2^32 */
+      const uint32_t cur = (r << 16) | (uint32_t)((n >> (16 * i)) & 0xFFFFu);
+      q = (q << 16) | (uint64_t)(cur / d);
+      r = cur % d;
+    }
+  } else {
+    uint64_t rr = 0u; /* < d < 2^32 before each shift: rr << 1 | bit < 2^33 fits */
+    int32_t i;
+    for (i = 63; i >= 0; i--) {
+      rr = (rr << 1) | ((n >> i) & 1u);
+      q <<= 1;
+      if (rr >= d) {
+        rr -= d;
+        q |= 1u;
+      }
+    }
+    r = (uint32_t)rr;
+  }
+  if (rem != NULL) *rem = r;
+  return q;
+}
+
 vsv_q_gain_t vsv_q_gain_div_u32(vsv_q_gain_t g, uint32_t d) {
+  uint64_t mag;
   int64_t num;
   if (d == 0u) return g;
-  /* |k| * 2^31 / d: |k| < 2^31 so the dividend is < 2^62 */
-  num = (int64_t)g.k * ((int64_t)1 << 31);
-  if (num >= 0) {
-    num = (num + (int64_t)(d >> 1)) / (int64_t)d;
-  } else {
-    num = -((-num + (int64_t)(d >> 1)) / (int64_t)d);
-  }
+  /* round(|k| 2^31 / d), half away from zero: |k| <= 2^31 so the dividend is < 2^62 + 2^31 */
+  mag = (uint64_t)((g.k < 0) ? -(int64_t)g.k : (int64_t)g.k) << 31;
+  mag = vsv_q_udiv64_u32(mag + (uint64_t)(d >> 1), d, NULL);
+  num = (g.k < 0) ? -(int64_t)mag : (int64_t)mag;
   return vsv_q_gain_norm(num, (int32_t)g.shift + 31);
 }
 

@@ -99,9 +99,12 @@ int32_t vsv_ref_q_step(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
   return VSV_OK;
 }
 
-/* round(x / d) for d > 0, ties away from zero; |x| < 2^45 here, no overflow */
-static int64_t div_round(int64_t x, int64_t d) {
-  return (x >= 0) ? (x + d / 2) / d : -((-x + d / 2) / d);
+/* round(x / d) for d in {2, 6}, ties away from zero; |x| < 2^45 here, no overflow. The
+ * magnitude is divided in 32-bit operations (vsv_q_udiv64_u32): no 64-bit libgcc division. */
+static int64_t div_round(int64_t x, uint32_t d) {
+  const uint64_t m = (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
+  const uint64_t q = (d == 2u) ? (m + 1u) >> 1 : vsv_q_udiv64_u32(m + (uint64_t)(d >> 1), d, NULL);
+  return (x < 0) ? -(int64_t)q : (int64_t)q;
 }
 
 static uint32_t umax3(uint32_t a, uint32_t b, uint32_t c) {
@@ -144,6 +147,27 @@ static uint32_t block_exp(const int64_t *a, int32_t n) {
   return b;
 }
 
+/* Derivative j of the plan polynomial (j = 0..3): coefficient i (i = 0..n-1) is
+ * f(i) c[i + j] with f the falling factorial (i + j)! / i! (c[0] = 0 for j = 0 is included as
+ * coefficient 0, the caller overwrites it). Block exponent and the stored words, without a
+ * second 64-bit array (smaller stack frame of set_demand). */
+static int64_t deriv_coef(const int64_t *c, int32_t j, int32_t i) {
+  int64_t f = 1;
+  int32_t t;
+  for (t = 1; t <= j; t++) f *= (int64_t)(i + t); /* bounded: j <= 3 */
+  return f * c[i + j];
+}
+
+/* block_exp of the n coefficients of derivative j (deriv_coef) */
+static uint32_t block_exp_d(const int64_t *c, int32_t j, int32_t n) {
+  uint64_t sum = 0u;
+  uint32_t b = 0u;
+  int32_t i;
+  for (i = 0; i < n; i++) sum += mag64(deriv_coef(c, j, i));
+  while (b < 31u && (sum >> (31u + b)) != 0u) b++; /* bounded */
+  return b;
+}
+
 /* round(a / 2^b) saturated to int32 */
 static int32_t to_block(int64_t a, uint32_t b) {
   if (b > 0u) a = (a + ((int64_t)1 << (b - 1u))) >> b;
@@ -154,7 +178,7 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
                              int32_t demand) {
   vsv_ref_q_sample_t s;
   int32_t dist, nv_q;
-  int64_t c[8], a[8], d64, e1, e2, e3;
+  int64_t c[8], d64, e1, e2, e3;
   uint32_t n_v, n_a, n, r, b;
   uint64_t x;
   vsv_q_gain_t T1, T2, T3, g, inv1, inv2, inv3;
@@ -204,21 +228,17 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   c[7] = div_round(-120 * d64 + 60 * e1 - 12 * e2 + e3, 6);  /* -20d + 10e1 - 2e2 + e3/6 */
   /* Per-plan block formats: P_j in Q(31 - b_j), b_j chosen from the plan's own coefficients
    * (a 5 mm step keeps all 31 fraction bits; a full-stroke step loses a few). */
-  for (i = 0; i < 7; i++) a[i] = c[i + 1];
-  b = block_exp(a, 7);
+  b = block_exp(c + 1, 7);
   st->b0 = (uint8_t)b;
   for (i = 0; i < 8; i++) st->p0[i] = (i == 0) ? 0 : to_block(c[i], b);
-  for (i = 0; i < 7; i++) a[i] = (int64_t)(i + 1) * c[i + 1];
-  b = block_exp(a, 7);
-  for (i = 0; i < 7; i++) st->p1[i] = to_block(a[i], b);
+  b = block_exp_d(c, 1, 7);
+  for (i = 0; i < 7; i++) st->p1[i] = to_block(deriv_coef(c, 1, i), b);
   st->inv_t1 = vsv_q_gain_retarget(inv1, 31 - (int32_t)b, VSV_QF_V_M_S);
-  for (i = 0; i < 6; i++) a[i] = (int64_t)((i + 2) * (i + 1)) * c[i + 2];
-  b = block_exp(a, 6);
-  for (i = 0; i < 6; i++) st->p2[i] = to_block(a[i], b);
+  b = block_exp_d(c, 2, 6);
+  for (i = 0; i < 6; i++) st->p2[i] = to_block(deriv_coef(c, 2, i), b);
   st->inv_t2 = vsv_q_gain_retarget(inv2, 31 - (int32_t)b, VSV_QF_A_M_S2);
-  for (i = 0; i < 5; i++) a[i] = (int64_t)((i + 3) * (i + 2) * (i + 1)) * c[i + 3];
-  b = block_exp(a, 5);
-  for (i = 0; i < 5; i++) st->p3[i] = to_block(a[i], b);
+  b = block_exp_d(c, 3, 5);
+  for (i = 0; i < 5; i++) st->p3[i] = to_block(deriv_coef(c, 3, i), b);
   st->inv_t3 = vsv_q_gain_retarget(inv3, 31 - (int32_t)b, VSV_QF_J_M_S3);
   st->c0 = s.yd;
   st->target = demand;
@@ -226,7 +246,7 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   st->n = n;
   st->tau = 0;
   st->tau_rem = 0u;
-  st->tau_dq = (uint32_t)(((uint64_t)1 << 31) / n);
-  st->tau_dr = (uint32_t)(((uint64_t)1 << 31) % n);
+  st->tau_dq = 0x80000000u / n; /* 2^31 fits in 32 bits: 32-bit division */
+  st->tau_dr = 0x80000000u % n;
   return VSV_OK;
 }

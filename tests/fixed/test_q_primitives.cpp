@@ -103,3 +103,30 @@ TEST(QPrimitives, GainApplyIsMulWithTheGainsShift) {
 }
 
 }  // namespace
+
+// vsv_q_udiv64_u32 (32-bit operations only, for the M0+'s set_demand) against the native
+// 64-bit division: both algorithms (d < 2^16 digit by digit, larger d shift-subtract).
+TEST(QPrimitives, Udiv64MatchesNativeDivision) {
+  uint64_t s = 0x9E3779B97F4A7C15ull;
+  auto next = [&s]() {
+    s ^= s >> 12;
+    s ^= s << 25;
+    s ^= s >> 27;
+    return s * 0x2545F4914F6CDD1Dull;
+  };
+  const uint32_t ds[] = {1u, 2u, 3u, 6u, 200u, 65535u, 65536u, 65537u, 1000000u, 0x7FFFFFFFu,
+                         0xFFFFFFFFu};
+  for (int i = 0; i < 200000; ++i) {
+    const uint64_t n = (i < 64) ? (~0ull >> (i % 64)) : (next() >> (next() % 64));
+    const uint32_t d = (i % 3 == 0) ? ds[static_cast<size_t>(i) % (sizeof ds / sizeof ds[0])]
+                                    : static_cast<uint32_t>(next() >> (next() % 33));
+    if (d == 0u) continue;
+    uint32_t r = 0u;
+    const uint64_t q = vsv_q_udiv64_u32(n, d, &r);
+    ASSERT_EQ(q, n / d) << n << " / " << d;
+    ASSERT_EQ(r, static_cast<uint32_t>(n % d)) << n << " % " << d;
+  }
+  uint32_t r = 7u;
+  EXPECT_EQ(vsv_q_udiv64_u32(123u, 0u, &r), 0u);  // d == 0: defined, 0
+  EXPECT_EQ(r, 0u);
+}

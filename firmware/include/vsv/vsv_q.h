@@ -417,6 +417,15 @@ vsv_q_gain_t vsv_q_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2);
 vsv_q_gain_t vsv_q_gain_div_u32(vsv_q_gain_t g, uint32_t d);
 vsv_q_gain_t vsv_q_gain_retarget(vsv_q_gain_t g, int32_t f_in, int32_t f_out);
 
+/**
+ * floor(n / d) of a 64-bit unsigned n by a 32-bit d >= 1 (d == 0 returns 0), with the
+ * remainder in *rem (if rem != NULL): exact, in 32-bit operations only, so no libgcc 64-bit
+ * division (__aeabi_uldivmod / __aeabi_ldivmod) is needed on Cortex-M0+. d < 2^16: long
+ * division in four 16-bit digits (four 32-by-32 divisions); larger d: restoring shift-subtract,
+ * exactly 64 steps (bounded). Used once per reference plan, never per tick.
+ */
+uint64_t vsv_q_udiv64_u32(uint64_t n, uint32_t d, uint32_t *rem);
+
 /** floor(sqrt(x)) of a 64-bit unsigned integer: bit-by-bit, exactly 32 iterations (bounded),
  *  exact. Used once per reference plan, never per tick. */
 uint32_t vsv_q_isqrt64(uint64_t x);
