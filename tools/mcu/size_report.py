@@ -20,8 +20,9 @@ the float law on the Cortex-M4F, the fixed-point law on the Cortex-M0+. A Cortex
 built with the float law (soft-float; what exists until a fixed-point node does) is reported
 with its verdict but not enforced. Bench images are reported for reference only.
 The fixed-point images of an M0+ build (vsv_mcu_build_q.json: the node image on the fixed law
-vsv_fw_q_<part>.elf and its benches) are reported too; the node image's budget is enforced with
---check-fixed (not by default while it is over budget: docs/mcu.md says why).
+vsv_fw_q_<part>.elf and its benches) are reported too; the node image's flash budget is enforced
+by --check (it fits since the node is generic over the controller: no float state, no float
+code); its RAM budget only with --check-fixed while it is over (the fixed set_demand's stack).
 
 No floating point in the fixed-point images (vsv_fw_q_<part>.elf, vsv_bench_q_<part>.elf): the
 link map (<image>.map) must list no soft-float or libm archive member (libgcc's *sf*/*df*,
@@ -320,8 +321,8 @@ def frames_table(g_paths: dict) -> str:
 
 def fixed_images(bd: str, info: dict, enforce: bool) -> list[dict]:
     """The fixed-point images of an M0+ build (vsv_mcu_build_q.json, g0b1/vsv_fixed.cmake): the
-    node image on the fixed law (vsv_fw_q_<part>.elf, budgeted; enforced only with --check-fixed
-    while it is over budget) and the benches (reference only)."""
+    node image on the fixed law (vsv_fw_q_<part>.elf, budgeted: flash always, RAM only with
+    --check-fixed while it is over budget) and the benches (reference only)."""
     p = Path(bd) / "vsv_mcu_build_q.json"
     if not p.is_file():
         return []
@@ -354,8 +355,8 @@ def main(argv=None) -> int:
     ap.add_argument("--ram-budget", type=int, default=1024)
     ap.add_argument("--json", help="write the figures as JSON")
     ap.add_argument("--check-fixed", action="store_true",
-                    help="also enforce the budgets for the M0+ node image on the fixed law "
-                         "(vsv_fw_q_<part>.elf; reported, not enforced, without this flag)")
+                    help="also enforce the RAM budget of the M0+ node image on the fixed law "
+                         "(vsv_fw_q_<part>.elf; its flash budget is enforced by --check)")
     a = ap.parse_args(argv)
     rows, failed = [], []
     try:
@@ -390,8 +391,13 @@ def main(argv=None) -> int:
             if not r["enforced"] and over:
                 verdict = f"over ({'; '.join(over)}), not enforced: {r['law_kind']} law on {r['core']}"
                 if r.get("enforcement_pending"):
-                    verdict = f"over ({'; '.join(over)}), not enforced yet (--check-fixed enforces it)"
-            if over and (r["enforced"] or r["problems"]):
+                    # the fixed node image: flash (and the no-float rule) enforced by default,
+                    # RAM only with --check-fixed until it fits
+                    hard = [o for o in over if not o.startswith("RAM ")]
+                    verdict = (f"over ({'; '.join(over)}), RAM not enforced yet (--check-fixed "
+                               f"enforces it)") if not hard else "FAIL: " + "; ".join(over)
+            if over and (r["enforced"] or r["problems"] or
+                         (r.get("enforcement_pending") and r["flash_bytes"] > a.flash_budget)):
                 failed.append(r["image"])
         elif r["problems"]:
             verdict = "FAIL: " + "; ".join(r["problems"])
