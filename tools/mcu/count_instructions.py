@@ -177,10 +177,10 @@ def main(argv=None) -> int:
                                 "function": "vsv_controller_step", "stats": stats(c["vsv_controller_step"])})
                 results.append({"core": core, "what": "law only", "law": law,
                                 "function": LAW_FUNCS[law], "stats": stats(c[LAW_FUNCS[law]])})
-                results.append({"core": core, "what": "  reference", "law": law,
-                                "function": "vsv_ref_step", "stats": stats(c["vsv_ref_step"])})
-                results.append({"core": core, "what": "  estimator", "law": law,
-                                "function": "vsv_vel_est_step", "stats": stats(c["vsv_vel_est_step"])})
+                for what, fn in (("  reference", "vsv_ref_step"), ("  estimator", "vsv_vel_est_step")):
+                    if fn in emu.elf.symbols:  # absent when the controller step inlines it
+                        results.append({"core": core, "what": what, "law": law,
+                                        "function": fn, "stats": stats(c[fn])})
                 emu = McuEmulator(info["bench_elf"], core)
                 _, c = run_node(emu, law, inp)
                 results.append({"core": core, "what": "node tick", "law": law, "app": info["app"],
