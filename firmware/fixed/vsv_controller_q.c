@@ -59,10 +59,17 @@ static void out_safe(vsv_controller_q_out_t *out, uint32_t status) {
   out->u_unsat = 0;
 }
 
+/* field by field: a struct assignment is a memcpy call at -Os on Cortex-M0+ */
+static inline void copy_ref(vsv_ref_q_sample_t *dst, const vsv_ref_q_sample_t *src) {
+  dst->yd = src->yd;
+  dst->yd_dot = src->yd_dot;
+  dst->yd_ddot = src->yd_ddot;
+  dst->yd_dddot = src->yd_dddot;
+}
+
 int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
                               const vsv_meas_q_t *meas, vsv_controller_q_out_t *out) {
   vsv_law_in_q_t in;
-  vsv_ref_q_sample_t ref;
   int32_t vhat = 0;
   int32_t u = 0;
   uint32_t status = 0u;
@@ -78,9 +85,10 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   if (cfg == NULL || st == NULL || meas == NULL || out == NULL) return VSV_E_NULL;
   if (st->magic != VSV_CTRL_Q_MAGIC) return VSV_E_STATE;
   if (st->ticks < 0xFFFFFFFFu) st->ticks += 1u;
-  rc = vsv_ref_q_step(&cfg->ref, &st->ref, &ref);
+  /* the reference sample straight into the law input (no copy), then into the output */
+  rc = vsv_ref_q_step(&cfg->ref, &st->ref, &in.ref);
   if (rc != VSV_OK) return rc;
-  out->ref = ref;
+  copy_ref(&out->ref, &in.ref);
   /* 1. measurement checks (NaN cannot occur: see the header) */
   if (meas->y < cfg->y_min || meas->y > cfg->y_max || vsv_q_abs(meas->force) > cfg->force_max ||
       vsv_q_abs(meas->omega) > cfg->omega_max) {
@@ -105,7 +113,6 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   in.ydot = vhat;
   in.force = meas->force;
   in.omega = meas->omega;
-  in.ref = ref;
   if (cfg->law == (uint32_t)VSV_LAW_RC) {
     rc = vsv_rc_q_step(&cfg->rc, &st->rc, &in, &u);
   } else if (cfg->law == (uint32_t)VSV_LAW_SMC) {

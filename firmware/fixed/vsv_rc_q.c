@@ -308,10 +308,12 @@ int32_t vsv_rc_q_u1_dot(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st
   return add3(ap(cfg->g_bpc_acc, st->diag.a_model), ap(cfg->g_k_v, st->diag.ydot), st->diag.a_dot);
 }
 
+/* |s| <= 1 (Q28) as one unsigned compare: s + 2^28 in [0, 2^29] (wrapped in uint32 for any s) */
+static int in_layer(int32_t s) { return ((uint32_t)s + (uint32_t)SIGMA_ONE <= 2u * (uint32_t)SIGMA_ONE) ? 1 : 0; }
+
 int vsv_rc_q_in_boundary_layer(const vsv_rc_q_config_t *cfg, const vsv_rc_q_state_t *st) {
   (void)cfg;
-  return (vsv_q_abs(st->diag.sigma[0]) <= SIGMA_ONE && vsv_q_abs(st->diag.sigma[1]) <= SIGMA_ONE &&
-          vsv_q_abs(st->diag.sigma[2]) <= SIGMA_ONE)
+  return (in_layer(st->diag.sigma[0]) && in_layer(st->diag.sigma[1]) && in_layer(st->diag.sigma[2]))
              ? 1
              : 0;
 }
