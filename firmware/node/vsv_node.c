@@ -169,7 +169,21 @@ int32_t vsv_node_on_frame(const vsv_node_config_t *cfg, vsv_node_state_t *st,
   idx = (uint32_t)frame->id - (uint32_t)VSV_CODEC_ID_POS;
   if (idx < (uint32_t)VSV_NODE_SENSOR_COUNT) {
     vsv_codec_sensor_raw_t *v = &st->sample[idx].v;
+#if VSV_NODE_FIXED
     rc = vsv_codec_rx_sensor_inline(idx, cfg->max_delta_counter, &st->rx[idx], frame, &e2e, v);
+#else
+    /* one copy per sensor: its CRC seed and value format are constants then */
+    if (idx == (uint32_t)VSV_NODE_SENSOR_POS) {
+      rc = vsv_codec_rx_sensor_inline(VSV_CODEC_SENSOR_POS, cfg->max_delta_counter, &st->rx[0],
+                                      frame, &e2e, v);
+    } else if (idx == (uint32_t)VSV_NODE_SENSOR_FORCE) {
+      rc = vsv_codec_rx_sensor_inline(VSV_CODEC_SENSOR_FORCE, cfg->max_delta_counter,
+                                      &st->rx[1], frame, &e2e, v);
+    } else {
+      rc = vsv_codec_rx_sensor_inline(VSV_CODEC_SENSOR_SPEED, cfg->max_delta_counter,
+                                      &st->rx[2], frame, &e2e, v);
+    }
+#endif
     st->last_e2e = e2e;
     if (rc == VSV_OK) {
       uint32_t events = st->events;
@@ -283,7 +297,7 @@ static uint32_t mode_logic(const vsv_node_config_t *cfg, vsv_node_state_t *st, i
 
 int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
                       vsv_node_output_t *out) {
-  vsv_node_ctl_meas_t meas = {0};
+  vsv_node_ctl_meas_t meas; /* written by take_set; read only when it returned 1 */
   uint16_t set_tick = 0u;
   int32_t have_set;
   uint8_t fadec_fresh;
