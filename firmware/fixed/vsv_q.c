@@ -165,34 +165,42 @@ vsv_q_gain_t vsv_q_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2) {
 }
 
 uint64_t vsv_q_udiv64_u32(uint64_t n, uint32_t d, uint32_t *rem) {
-  uint64_t q = 0u;
-  uint32_t r = 0u;
+  /* in 32-bit words (small stack frame, no 64-bit shifts): n = nh 2^32 + nl, q = qh 2^32 + ql */
+  const uint32_t nh = (uint32_t)(n >> 32), nl = (uint32_t)n;
+  uint32_t qh = 0u, ql = 0u, r = 0u;
   if (d == 0u) {
     if (rem != NULL) *rem = 0u;
     return 0u;
   }
-  if (d < 0x10000u) {
-    int32_t i;
-    for (i = 3; i >= 0; i--) { /* r < d < 2^16: (r << 16) | digit < 2^32 */
-      const uint32_t cur = (r << 16) | (uint32_t)((n >> (16 * i)) & 0xFFFFu);
-      q = (q << 16) | (uint64_t)(cur / d);
-      r = cur % d;
-    }
-  } else {
-    uint64_t rr = 0u; /* < d < 2^32 before each shift: rr << 1 | bit < 2^33 fits */
+  if (d < 0x10000u) { /* long division in 16-bit digits: r < d < 2^16, (r << 16) | digit < 2^32 */
+    uint32_t cur = nh >> 16;
+    qh = (cur / d) << 16;
+    r = cur % d;
+    cur = (r << 16) | (nh & 0xFFFFu);
+    qh |= cur / d;
+    r = cur % d;
+    cur = (r << 16) | (nl >> 16);
+    ql = (cur / d) << 16;
+    r = cur % d;
+    cur = (r << 16) | (nl & 0xFFFFu);
+    ql |= cur / d;
+    r = cur % d;
+  } else { /* restoring shift-subtract, 64 steps; r < d before each step, carry = bit 32 */
     int32_t i;
     for (i = 63; i >= 0; i--) {
-      rr = (rr << 1) | ((n >> i) & 1u);
-      q <<= 1;
-      if (rr >= d) {
-        rr -= d;
-        q |= 1u;
+      const uint32_t bit = (i >= 32) ? ((nh >> (i - 32)) & 1u) : ((nl >> i) & 1u);
+      const uint32_t carry = r >> 31; /* r << 1 overflows 32 bits: then (2r + bit) >= 2^32 > d */
+      r = (r << 1) | bit;
+      qh = (qh << 1) | (ql >> 31);
+      ql <<= 1;
+      if (carry != 0u || r >= d) {
+        r -= d; /* modulo 2^32: the true 2r + bit - d < d fits */
+        ql |= 1u;
       }
     }
-    r = (uint32_t)rr;
   }
   if (rem != NULL) *rem = r;
-  return q;
+  return ((uint64_t)qh << 32) | ql;
 }
 
 vsv_q_gain_t vsv_q_gain_div_u32(vsv_q_gain_t g, uint32_t d) {
