@@ -315,7 +315,7 @@ void expect_exact_scaling(int32_t (*conv)(int32_t), int32_t lo, int32_t hi, int 
   int64_t worst = 0;
   int32_t bad = 0;
   for (int32_t raw = lo; raw <= hi; ++raw) {
-    const int64_t err2 = 2 * (int64_t(conv(raw)) * d - (int64_t(raw) << a));
+    const int64_t err2 = 2 * (int64_t(conv(raw)) * d - int64_t(raw) * (int64_t(1) << a));
     const int64_t e = err2 < 0 ? -err2 : err2;
     if (e >= d) ++bad;
     if (e > worst) worst = e;
@@ -375,10 +375,10 @@ TEST(CodecRawPath, CmdFromQ17RoundsHalfAwayAndSaturates) {
     vsv_e2e_rx_t rx{};
     EXPECT_EQ(vsv_e2e_check(&cfg, &rx, &f), VSV_E2E_INITIAL) << "CRC of the Q frame";
   }
-  // The Q frame equals the float frame whenever the float path is exact (u = j 2^-17 V with
-  // j a multiple of 2^13 / gcd: integer multiples of 1/16 V, 625 raw each).
+  // The Q frame equals the float frame whenever the float path is exact: u a multiple of 2^13
+  // LSB, i.e. j / 16 V (625 raw each, j * 625 exact in float).
   for (int32_t j = -4800; j <= 4800; j += 7) {
-    const int32_t u = j << 13;  // j / 16 V
+    const int32_t u = j * 8192;  // j / 16 V
     vsv_codec_cmd_q_t qi{5u, 1u, u};
     vsv_codec_cmd_t fi{5u, 1u, float(j) / 16.0f};
     vsv_e2e_tx_t tq{9}, tf{9};
