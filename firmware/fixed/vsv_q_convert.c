@@ -356,13 +356,13 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   TRY_GAIN16_HI(f->Bp_ns_m + f->load_c_ns_m, V, F, &q->g_bpc_v, VSV_RC_F_BP);
   c_kq_s = f->pump_torque_coupling * f->kq_m3_rad / s_bar;
   /* a = g0 wdot, one gain per input (the products formed in float, one rounding) */
-  TRY_GAIN16_HI(g0 * (f->km_nm_v / f->Ja_kgm2), U, A - 4, &q->g_am_u, VSV_RC_F_KM);
-  TRY_GAIN16_HI(g0 * (f->Bm_nms_rad / f->Ja_kgm2), W, A - 4, &q->g_am_w, VSV_RC_F_BM);
-  TRY_GAIN16_HI(g0 * (c_kq_s / f->Ja_kgm2), F, A - 4, &q->g_am_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16_HI(g0 * (f->km_nm_v / f->Ja_kgm2), U, VSV_QF_A_SUM, &q->g_am_u, VSV_RC_F_KM);
+  TRY_GAIN16_HI(g0 * (f->Bm_nms_rad / f->Ja_kgm2), W, VSV_QF_A_SUM, &q->g_am_w, VSV_RC_F_BM);
+  TRY_GAIN16_HI(g0 * (c_kq_s / f->Ja_kgm2), F, VSV_QF_A_SUM, &q->g_am_x2, VSV_RC_F_COUPLING);
   TRY_GAIN16_HI(f->mass_kg, A, F, &q->g_m_acc, VSV_RC_F_MASS);
   /* loop 1: x11 = m e_y, x12 = m e_v folded into the gains; gains sharing an input merged */
-  TRY_GAIN16_HI(2.0f * p12 * rho1 / f->eps1 * f->mass_kg, Y, SG - 4, &q->g_s1_ey, VSV_RC_F_EPS1);
-  TRY_GAIN16_HI(2.0f * p22 * rho1 / f->eps1 * f->mass_kg, V, SG - 4, &q->g_s1_ev, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(2.0f * p12 * rho1 / f->eps1 * f->mass_kg, Y, VSV_QF_SIGMA_SUM, &q->g_s1_ey, VSV_RC_F_EPS1);
+  TRY_GAIN16_HI(2.0f * p22 * rho1 / f->eps1 * f->mass_kg, V, VSV_QF_SIGMA_SUM, &q->g_s1_ev, VSV_RC_F_EPS1);
   TRY_SIG(rho1, F, &q->rho1, VSV_RC_F_EPS1);
   TRY_GAIN16_HI(rho1, SG, F + 2, &q->g_rho1_s, VSV_RC_F_EPS1);
   TRY_GAIN16_HI(-(f->k11 + 2.0f * f->beta1 * p12) * f->mass_kg, Y, F, &q->g_fb_ey, VSV_RC_F_K11);
@@ -383,14 +383,14 @@ int32_t vsv_rc_q_config_from_float(const vsv_rc_config_t *f, vsv_rc_q_config_t *
   TRY_GAIN16_HI(rho2, SG, F + 2, &q->g_rho2_s, VSV_RC_F_EPS2);
   TRY_GAIN16_HI(-2.0f * f->beta2 * p2, F, F, &q->g_u22_z2, VSV_RC_F_BETA2);
   /* loop 3 */
-  TRY_GAIN16_HI(f->Bm_nms_rad / f->km_nm_v, W, U - 6, &q->g_uk_w, VSV_RC_F_BM);
-  TRY_GAIN16_HI((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, U - 6, &q->g_uk_u2d,
+  TRY_GAIN16_HI(f->Bm_nms_rad / f->km_nm_v, W, VSV_QF_VOLT_SUM, &q->g_uk_w, VSV_RC_F_BM);
+  TRY_GAIN16_HI((f->Bm_nms_rad * 0.5f * f->tick_s + f->Ja_kgm2) / f->km_nm_v, WD, VSV_QF_VOLT_SUM, &q->g_uk_u2d,
            VSV_RC_F_JA);
-  TRY_GAIN16_HI(c_kq_s / f->km_nm_v, F, U - 6, &q->g_uk_x2, VSV_RC_F_COUPLING);
-  TRY_GAIN16_HI(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, U - 6, &q->g_uk_z3, VSV_RC_F_K3);
+  TRY_GAIN16_HI(c_kq_s / f->km_nm_v, F, VSV_QF_VOLT_SUM, &q->g_uk_x2, VSV_RC_F_COUPLING);
+  TRY_GAIN16_HI(f->Ja_kgm2 * f->k3 / f->km_nm_v, W, VSV_QF_VOLT_SUM, &q->g_uk_z3, VSV_RC_F_K3);
   TRY_SIG(f->dTb_max_nm / f->km_nm_v / (1.0f - rhoE3), U, &q->rho3_0, VSV_RC_F_DTB);
   TRY_GAIN16(rhoE3 / (1.0f - rhoE3), U, U, &q->g_rho3_u, VSV_RC_F_DKM);
-  TRY_GAIN16_HI(b3 * 2.0f * p3 / f->eps3, W, RV - 2, &q->g_t3_z3, VSV_RC_F_EPS3);
+  TRY_GAIN16_HI(b3 * 2.0f * p3 / f->eps3, W, RV, &q->g_t3_z3, VSV_RC_F_EPS3);
   TRY_SIG(f->u_max_v, U, &q->u_max, VSV_RC_F_UMAX);
   TRY_GAIN16_HI(b3 * f->tick_s, U, W, &q->g_u2_du, VSV_RC_F_KM);
   TRY_GAIN16_HI(f->tick_s, WD, W, &q->g_t_u2d, VSV_RC_F_TICK);

@@ -212,7 +212,7 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
      * Q8.23 */
     a_model = vsv_q_sub(sub_hh(aph(cfg->g_am_u, st->u_prev), aph(cfg->g_am_w, in->omega)),
                         aph(cfg->g_am_x2, in->force));
-    a_model = shl_sat(a_model, 4u);
+    a_model = shl_sat(a_model, (uint32_t)(VSV_QF_A_M_S2 - VSV_QF_A_SUM));
     if (cfg->equal_areas == 0u) a_model = vsv_q_div(a_model, den, 28u);
   }
   d_meas = vsv_q_sub(vsv_q_sub(in->force, aph(cfg->g_m_acc, a_model)), m0);
@@ -227,7 +227,8 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
   e_y = vsv_q_sub(in->y, in->ref.yd);
   e_v = vsv_q_sub(in->ydot, in->ref.yd_dot);
   /* sigma1's two terms in Q7.24 (shifts >= 16 with headroom), x16 (saturating) to Q3.28 */
-  s1 = shl_sat(add_hh(aph(cfg->g_s1_ey, e_y), aph(cfg->g_s1_ev, e_v)), 4u);
+  s1 = shl_sat(add_hh(aph(cfg->g_s1_ey, e_y), aph(cfg->g_s1_ev, e_v)),
+               (uint32_t)(VSV_QF_SIGMA - VSV_QF_SIGMA_SUM));
   u11 = boundary_c(s1, cfg->rho1, cfg->g_rho1_s);
   cos1 = boundary_cos(s1);
   /* u1 = M + A: M = Bp v + ff + dhat (forces the motion must overcome), A = m a* (inertial
@@ -263,10 +264,11 @@ int32_t vsv_rc_q_step(const vsv_rc_q_config_t *cfg, vsv_rc_q_state_t *st,
    * x64 to Q14.17 */
   u_known = vsv_q_add(add_hh(aph(cfg->g_uk_w, in->omega), aph(cfg->g_uk_u2d, u2_dot)),
                       aph(cfg->g_uk_x2, in->force));
-  u_known = shl_sat(vsv_q_sub(u_known, aph(cfg->g_uk_z3, z3)), 6u);
+  u_known = shl_sat(vsv_q_sub(u_known, aph(cfg->g_uk_z3, z3)),
+                    (uint32_t)(VSV_QF_VOLT_V - VSV_QF_VOLT_SUM));
   rho3 = vsv_q_add(cfg->rho3_0, ap(cfg->g_rho3_u, vsv_q_abs(u_known)));
   t3 = aph(cfg->g_t3_z3, z3);
-  s3 = vsv_q_mul(t3, rho3, (uint32_t)(VSV_QF_RECIP_V - 2 + VSV_QF_VOLT_V - VSV_QF_SIGMA)); /* t3 Q21 */
+  s3 = vsv_q_mul(t3, rho3, (uint32_t)(VSV_QF_RECIP_V + VSV_QF_VOLT_V - VSV_QF_SIGMA));
   u13 = boundary_v(s3, rho3);
   u = vsv_q_add(u_known, u13);
   if (is_sat(u)) return VSV_E_RANGE;

@@ -32,7 +32,13 @@
 #define VSV_QF_Z12        25  /**< Q6.25   +-64 kg m/s  LSB 2.98e-8: z12 = m (ydot - yd')   */
 #define VSV_QF_WDOT       16  /**< Q15.16  +-32768 rad/s^2 LSB 1.5e-5: motor accel., u2' (RC) */
 #define VSV_QF_SIGMA      28  /**< Q3.28   +-8          LSB 3.7e-9: sigma_i = mu_i/eps_i (RC) */
-#define VSV_QF_RECIP_V    23  /**< Q8.23   +-256 1/V    LSB 1.2e-7: sigma3 / rho3 (RC)       */
+#define VSV_QF_RECIP_V    21  /**< Q10.21  +-1024 1/V   LSB 4.8e-7: sigma3 / rho3 (RC)       */
+/* RC intermediate sums, coarser than their signal so that every gain into them has shift >= 16
+ * with 3 bits of headroom (the non-saturating product, vsv_q_g16_apply_hi); each sum is then
+ * scaled to its signal's format with one saturating shift (docs/fixed-point.md). */
+#define VSV_QF_A_SUM      19  /**< Q12.19  +-4096 m/s^2 LSB 1.9e-6: a_model's terms (x16 -> Q8.23) */
+#define VSV_QF_SIGMA_SUM  24  /**< Q7.24   +-128        LSB 6.0e-8: sigma1's terms (x16 -> Q3.28) */
+#define VSV_QF_VOLT_SUM   11  /**< Q20.11  +-1.0e6 V    LSB 4.9e-4 V: u_known's terms (x64 -> Q14.17) */
 #define VSV_QF_TAU        31  /**< Q0.31   [0, 1)       reference plan time tau = k/n        */
 #define VSV_QF_SIN        31  /**< Q0.31   [-1, 1)      sine argument and value              */
 
@@ -49,7 +55,10 @@
   X(z12, VSV_QF_Z12, "Q6.25", "kg m/s", 64.0, "z12 = m (ydot - yd')")                        \
   X(wdot_rad_s2, VSV_QF_WDOT, "Q15.16", "rad/s^2", 32768.0, "motor acceleration, u2' (RC)")    \
   X(sigma, VSV_QF_SIGMA, "Q3.28", "1", 8.0, "sigma_i = mu_i / eps_i (RC boundary layers)")     \
-  X(recip_v, VSV_QF_RECIP_V, "Q8.23", "1/V", 256.0, "t3 = sigma3 / rho3 (RC)")                  \
+  X(recip_v, VSV_QF_RECIP_V, "Q10.21", "1/V", 1024.0, "t3 = sigma3 / rho3 (RC)")                \
+  X(a_sum, VSV_QF_A_SUM, "Q12.19", "m/s^2", 4096.0, "RC a_model terms (before x16)")             \
+  X(sigma_sum, VSV_QF_SIGMA_SUM, "Q7.24", "1", 128.0, "RC sigma1 terms (before x16)")            \
+  X(volt_sum, VSV_QF_VOLT_SUM, "Q20.11", "V", 1048576.0, "RC u_known terms (before x64)")        \
   X(tau, VSV_QF_TAU, "Q0.31", "1", 1.0, "reference plan time tau = k / n")
 
 #endif /* VSV_Q_SCALING_H */
