@@ -25,26 +25,42 @@
  *        (the float law writes u1 - M for A; in integers the two are equal, A is used)
  *   z3 = w - u2,  u_known = (Bm (w + T/2 u2') + c kq x2/S + Ja (u2' - k3 z3))/km
  *   rho3 = (dTb/km + rhoE3 |u_known|)/(1 - rhoE3),  sigma3 = (km/Ja) 2 p3 z3 rho3 / eps3
- *   u = u_known + B(sigma3) rho3;  u2 += T (u2' - (km/Ja)(u - clip(u)));
+ *   u = u_known + B(sigma3) rho3;  u2 += T u2' - T (km/Ja)(u - clip(u)) (one gain, skipped when 0);
  *   dhat += T wL (d_meas - dhat);  u_prev = the applied voltage (vsv_rc_q_notify_output)
  *   B(s) = -sign(s) for |s| > 1, -sin(pi s / 2) for |s| <= 1 (vsv_q_sin_hpi).
  *
  * Scaling (vsv_q_scaling.h): y Q0.31 m; v, yd' Q4.27 m/s; yd'' and a, edd Q8.23 m/s^2;
  * yd''' Q14.17 m/s^3; forces (x2, ff, d_meas, dhat, u1, u11, u21, z2, f2, rho1, rho2)
- * Q19.12 N; u1' Q23.8 N/s; w, u2, z3 Q12.19 rad/s; wdot, u2', (km/Ja)(u - clip) Q15.16
- * rad/s^2; voltages (u_prev, u_known, rho3, u13, u) Q14.17 V; x11 Q4.27 kg m; x12 Q6.25 kg m/s;
- * sigma_i Q3.28 (the layer test |mu_i| <= eps_i is |sigma_i| <= 1 exactly in that format);
- * sigma3's factor t3 = (km/Ja) 2 p3 z3 / eps3 Q8.23 [1/V].
- * Overflow: every sum saturating, every product one rounding vsv_q_mul (<= 0.5 LSB), gains
- * with configuration-time shifts (their mantissas are the float products' exact 24 bits).
+ * Q19.12 N; u1' Q23.8 N/s; w, u2, z3 Q12.19 rad/s; wdot, u2' Q15.16 rad/s^2; voltages
+ * (u_prev, u_known, rho3, u13, u) Q14.17 V; sigma_i Q3.28 (the layer test |mu_i| <= eps_i is
+ * |sigma_i| <= 1 exactly in that format); sigma3's factor t3 = (km/Ja) 2 p3 z3 / eps3 Q10.21
+ * [1/V]. Three sums are formed in a coarser format and scaled once, saturating, to their
+ * signal (vsv_q_scaling.h): a_model's terms Q12.19 (x16), sigma1's Q7.24 (x16), u_known's
+ * Q20.11 V (x64), so that every gain into them has shift >= 16 with 3 bits of headroom.
+ *
+ * Gains: packed 16-bit gains (vsv_q_g16_t: mantissa |k| <= 32767 and shift in one word).
+ * Overflow (CMSIS-DSP style, per product and sum):
+ *  - 27 of the 33 gains are applied WITHOUT a saturation test (vsv_q_g16_apply_hi): init
+ *    (and the converter, with the gain's field error) requires their shift >= 16, i.e.
+ *    |k / 2^shift| < 1/2 in their formats, so |x k / 2^shift| < 2^30 for every int32 x:
+ *    cannot overflow. The sum or difference of two such products (< 2^31) is a plain add.
+ *  - g_inv_mg (f2 -> u2'; 1/(m g0) is ~96 rad/s^2 per N, shift 4), g_rho3_u, g_twl, g_r and
+ *    the u1' diagnostic gains use the saturating vsv_q_g16_apply (any shift 0..46).
+ *  - every other sum saturating (vsv_q_add/sub), the three scalings saturating (shl_sat),
+ *    sigma3 = t3 rho3 one exact 64-bit product (vsv_q_mul, in 32-bit words).
+ *  - rounding: every product round half up (<= 0.5 LSB); the boundary-layer sines and the
+ *    cosine are 16-bit polynomials (precision table rows sin_hpi_q15, sinc_hpi_q14, cos_hpi_q15).
+ * Limit of the integer law: a gain of the first group >= 1/2 in its formats (8x the present
+ * default's largest, at the formats above) is rejected by the converter and by init with the
+ * field's error code (docs/fixed-point.md).
  * A saturated output (|u| at the Q14.17 limit) or a saturated internal state (u2, dhat at the
  * edge of their formats) returns VSV_E_RANGE, the twin of the float law's non-finite check:
  * vsv_controller_q turns it into VSV_STATUS_FAULT_INTERNAL and 0 V.
  *
- * Gains: 16-bit mantissas on the two-MULS vsv_q_mul_fast (init rejects any other), one
- * 64-bit product (sigma3 = t3 rho3). Cost per tick (RC law only) on Cortex-M0+: 31 fast
- * multiplies, 3 sines, no division for equal areas (two with S1 != S2); measured figures in
- * docs/fixed-point.md. State: 4 words + diagnostics. Ownership/threads: as vsv_rc.h.
+ * Cost per tick (RC law only) on Cortex-M0+: 31 two-MULS products, two boundary-layer sines,
+ * one sine and one cosine (16x16 MULS), one 32x32 product, no division for equal areas (two
+ * with S1 != S2); measured in docs/fixed-point.md (998 instructions, median, SIL trace).
+ * State: 4 words + diagnostics. Ownership/threads: as vsv_rc.h.
  */
 #ifndef VSV_RC_Q_H
 #define VSV_RC_Q_H
@@ -74,14 +90,14 @@ typedef struct {
   vsv_q_g16_t g_load_k;      /**< k: Q31 m -> Q12 N */
   vsv_q_g16_t g_bpc_v;       /**< Bp + c: v Q27 -> Q12 N */
   /* modelled acceleration a = g0 (km u_prev - Bm w - c kq x2 / S)/Ja (merged products) */
-  vsv_q_g16_t g_am_u;        /**< g0 km/Ja: u Q17 -> Q9.22 (a = 2 x the sum, Q23) */
-  vsv_q_g16_t g_am_w;        /**< g0 Bm/Ja: w Q19 -> Q22 */
-  vsv_q_g16_t g_am_x2;       /**< g0 c kq/(S Ja): x2 Q12 -> Q22 */
+  vsv_q_g16_t g_am_u;        /**< g0 km/Ja: u Q17 -> Q12.19 (a = 16 x the sum, Q23) */
+  vsv_q_g16_t g_am_w;        /**< g0 Bm/Ja: w Q19 -> Q19 */
+  vsv_q_g16_t g_am_x2;       /**< g0 c kq/(S Ja): x2 Q12 -> Q19 */
   /* rigid-body terms */
   vsv_q_g16_t g_m_acc;       /**< m: Q23 -> Q12 N */
   /* loop 1 (x11 = m e_y, x12 = m e_v folded into the gains: e_y = y - yd, e_v = v - yd') */
-  vsv_q_g16_t g_s1_ey;       /**< 2 p12 m rho1/eps1: e_y Q31 -> Q4.27 (sigma1 = 2 x the sum, Q28) */
-  vsv_q_g16_t g_s1_ev;       /**< 2 p22 m rho1/eps1: e_v Q27 -> Q27 */
+  vsv_q_g16_t g_s1_ey;       /**< 2 p12 m rho1/eps1: e_y Q31 -> Q7.24 (sigma1 = 16 x the sum, Q28) */
+  vsv_q_g16_t g_s1_ev;       /**< 2 p22 m rho1/eps1: e_v Q27 -> Q24 */
   int32_t rho1;               /**< Q19.12 N */
   vsv_q_g16_t g_rho1_s;      /**< rho1: sigma Q28 -> rho1 sigma Q17.14 N (boundary layer) */
   vsv_q_g16_t g_fb_ey;       /**< -(k11 + 2 beta1 p12) m: e_y Q31 -> Q12 N */
@@ -101,13 +117,13 @@ typedef struct {
   vsv_q_g16_t g_rho2_s;      /**< rho2: sigma Q28 -> rho2 sigma Q17.14 N (boundary layer) */
   vsv_q_g16_t g_u22_z2;      /**< -2 beta2 p2: Q12 -> Q12 */
   /* loop 3 */
-  vsv_q_g16_t g_uk_w;        /**< Bm/km: w Q19 -> Q17.14 V (u_known = 8 x the sum, Q17) */
-  vsv_q_g16_t g_uk_u2d;      /**< (Bm T/2 + Ja)/km: u2' Q16 -> Q14 */
-  vsv_q_g16_t g_uk_x2;       /**< c kq/(S km): x2 Q12 -> Q14 */
-  vsv_q_g16_t g_uk_z3;       /**< Ja k3/km: z3 Q19 -> Q14 */
+  vsv_q_g16_t g_uk_w;        /**< Bm/km: w Q19 -> Q20.11 V (u_known = 64 x the sum, Q17) */
+  vsv_q_g16_t g_uk_u2d;      /**< (Bm T/2 + Ja)/km: u2' Q16 -> Q11 */
+  vsv_q_g16_t g_uk_x2;       /**< c kq/(S km): x2 Q12 -> Q11 */
+  vsv_q_g16_t g_uk_z3;       /**< Ja k3/km: z3 Q19 -> Q11 */
   int32_t rho3_0;             /**< dTb/(km (1 - rhoE3)), Q14.17 V */
   vsv_q_g16_t g_rho3_u;      /**< rhoE3/(1 - rhoE3): Q17 -> Q17 */
-  vsv_q_g16_t g_t3_z3;       /**< (km/Ja) 2 p3 / eps3: z3 Q19 -> t3 Q23 [1/V] */
+  vsv_q_g16_t g_t3_z3;       /**< (km/Ja) 2 p3 / eps3: z3 Q19 -> t3 Q21 [1/V] */
   int32_t u_max;              /**< Q14.17 V */
   vsv_q_g16_t g_u2_du;       /**< T km/Ja: u - clip(u) Q17 V -> u2 Q19 rad/s (anti-windup) */
   vsv_q_g16_t g_t_u2d;       /**< T: u2' Q16 -> u2 Q19 */
