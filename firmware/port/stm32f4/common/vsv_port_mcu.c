@@ -57,6 +57,13 @@ int32_t vsv_port_receive(vsv_can_frame_t *frame) {
   return 1;
 }
 
+const vsv_can_frame_t *vsv_port_mcu_rx_peek(void) { return vsv_rx_ring_peek(&g_vsv_rx_ring); }
+
+void vsv_port_mcu_rx_release(void) {
+  vsv_rx_ring_release(&g_vsv_rx_ring);
+  g_stats.rx_frames++;
+}
+
 uint32_t vsv_port_tick_take(void) {
   const uint32_t now = vsv_systick_count(); /* one aligned 32-bit load: atomic */
   const uint32_t n = now - g_tick_seen;

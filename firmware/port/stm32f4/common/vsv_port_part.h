@@ -21,4 +21,11 @@ extern volatile uint32_t g_vsv_rx_discarded;
 int32_t vsv_part_can_init(uint32_t bitrate_bps);
 /** Queues one valid frame (id <= 0x7FF, dlc <= 8). Returns 0, or -1 when no slot is free. */
 int32_t vsv_part_can_send(const vsv_can_frame_t *frame);
+
+/* ---- the main loop's in-place receive (common/vsv_main.c; implemented by vsv_port_mcu.c) */
+/** The oldest received frame, in its ring slot (no copy on the main loop's stack), or NULL. */
+const vsv_can_frame_t *vsv_port_mcu_rx_peek(void);
+/** Done with the frame vsv_port_mcu_rx_peek returned: its slot is free again (counted as
+ *  received, as vsv_port_receive counts). */
+void vsv_port_mcu_rx_release(void);
 #endif

@@ -36,6 +36,41 @@ static inline uint32_t vsv_rx_ring_push(vsv_rx_ring_t *r, const vsv_can_frame_t 
   return 1u;
 }
 
+/** Producer, in place (no frame copy on the interrupt's stack): the next free slot, or NULL
+ *  when the ring is full (then the frame is dropped and counted, as by vsv_rx_ring_push). Fill
+ *  it, then vsv_rx_ring_commit. */
+static inline vsv_can_frame_t *vsv_rx_ring_slot(vsv_rx_ring_t *r) {
+  const uint32_t head = r->head;
+  if (head - r->tail >= VSV_RX_RING_SIZE) {
+    r->overruns = r->overruns + 1u;
+    return (vsv_can_frame_t *)0;
+  }
+  return &r->slot[head & (VSV_RX_RING_SIZE - 1u)];
+}
+
+/** Producer: publishes the slot vsv_rx_ring_slot returned. */
+static inline void vsv_rx_ring_commit(vsv_rx_ring_t *r) {
+  __asm__ volatile("" ::: "memory");
+  r->head = r->head + 1u;
+}
+
+/** Consumer, in place: the oldest frame (the producer does not touch its slot until
+ *  vsv_rx_ring_release), or NULL when empty. */
+static inline const vsv_can_frame_t *vsv_rx_ring_peek(const vsv_rx_ring_t *r) {
+  const uint32_t tail = r->tail;
+  if (r->head == tail) {
+    return (const vsv_can_frame_t *)0;
+  }
+  __asm__ volatile("" ::: "memory");
+  return &r->slot[tail & (VSV_RX_RING_SIZE - 1u)];
+}
+
+/** Consumer: frees the slot vsv_rx_ring_peek returned. */
+static inline void vsv_rx_ring_release(vsv_rx_ring_t *r) {
+  __asm__ volatile("" ::: "memory");
+  r->tail = r->tail + 1u;
+}
+
 /** Consumer: returns 1 with *f filled, 0 when empty. */
 static inline uint32_t vsv_rx_ring_pop(vsv_rx_ring_t *r, vsv_can_frame_t *f) {
   const uint32_t tail = r->tail;

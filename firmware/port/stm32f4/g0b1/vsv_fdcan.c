@@ -100,17 +100,20 @@ void TIM16_FDCAN_IT0_IRQHandler(void) {
     if ((r0 & (G0_FDCAN_ELEM_XTD | G0_FDCAN_ELEM_RTR)) != 0u) {
       g_vsv_rx_discarded = g_vsv_rx_discarded + 1u;
     } else {
-      vsv_can_frame_t f;
-      const uint32_t dlc = (VSV_REG32(e + 4u) >> 16) & 0xFu;
-      const uint32_t lo = VSV_REG32(e + 8u);
-      const uint32_t hi = VSV_REG32(e + 12u);
-      f.id = (uint16_t)((r0 >> 18) & VSV_CAN_ID_MAX);
-      f.dlc = (uint8_t)(dlc > 8u ? 8u : dlc);
-      for (uint32_t i = 0u; i < 4u; ++i) {
-        f.data[i] = (uint8_t)(lo >> (8u * i));
-        f.data[i + 4u] = (uint8_t)(hi >> (8u * i));
+      /* straight into the ring's slot (no frame on the interrupt's stack) */
+      vsv_can_frame_t *f = vsv_rx_ring_slot(&g_vsv_rx_ring);
+      if (f != (vsv_can_frame_t *)0) {
+        const uint32_t dlc = (VSV_REG32(e + 4u) >> 16) & 0xFu;
+        const uint32_t lo = VSV_REG32(e + 8u);
+        const uint32_t hi = VSV_REG32(e + 12u);
+        f->id = (uint16_t)((r0 >> 18) & VSV_CAN_ID_MAX);
+        f->dlc = (uint8_t)(dlc > 8u ? 8u : dlc);
+        for (uint32_t i = 0u; i < 4u; ++i) {
+          f->data[i] = (uint8_t)(lo >> (8u * i));
+          f->data[i + 4u] = (uint8_t)(hi >> (8u * i));
+        }
+        vsv_rx_ring_commit(&g_vsv_rx_ring);
       }
-      (void)vsv_rx_ring_push(&g_vsv_rx_ring, &f);
     }
     G0_FDCAN_RXF0A = get;
   }
