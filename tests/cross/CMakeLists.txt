@@ -8,6 +8,11 @@
 #                          host build of the same sources, bit for bit (law and node paths,
 #                          every law, with NaN/inf/range edge rows)
 # Skipped (exit 77, message) only when arm-none-eabi-gcc is not installed.
+# The MCU port's RX ring on the host (label firmware; needs no cross toolchain).
+vsv_add_gtest(vsv_rx_ring_test LABEL firmware SOURCES rx_ring_test.cpp LIBS vsv_fw_headers)
+target_include_directories(vsv_rx_ring_test PRIVATE ${VSV_SOURCE_DIR}/firmware/port/stm32f4/common)
+vsv_host_flags(vsv_rx_ring_test)
+
 find_program(VSV_ARM_GCC_FOR_TESTS arm-none-eabi-gcc)
 set(cores cortex-m4f cortex-m0plus)
 set(src ${VSV_SOURCE_DIR})
