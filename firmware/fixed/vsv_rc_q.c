@@ -137,8 +137,8 @@ static inline VSV_Q_ALWAYS_INLINE int32_t mul_q15_nc(int32_t x, int32_t w) {
 /* |sigma| in Q15 (0..32767) for |sigma| <= 1 (Q28): |sigma 2^3| >> 16, the top 16 bits the
  * Q31 sines use (sigma = +-1 gives 32767, as the saturated Q31 argument did) */
 static inline VSV_Q_ALWAYS_INLINE int32_t sigma_x15(int32_t sigma) {
-  const int32_t ax = ((sigma < 0) ? -sigma : sigma) >> (VSV_QF_SIGMA - 15);
-  return (ax > 32767) ? 32767 : ax;
+  const int32_t ax = ((sigma < 0) ? -sigma : sigma) >> (VSV_QF_SIGMA - 15); /* 0..32768 */
+  return ax - (ax >> 15); /* 32768 (|sigma| = 1 exactly) -> 32767 */
 }
 
 /* Loops 1, 2 (constant rho): g_rho_s is the gain rho (sigma Q28 -> Q(F+2)), applied only inside
@@ -178,9 +178,10 @@ static inline VSV_Q_ALWAYS_INLINE int32_t sub_hh(int32_t a, int32_t b) {
 
 /* x 2^n, saturating (n constant at every call: two compares, no 64-bit arithmetic) */
 static inline VSV_Q_ALWAYS_INLINE int32_t shl_sat(int32_t x, uint32_t n) {
-  if (x > (INT32_MAX >> n)) return INT32_MAX;
-  if (x < (INT32_MIN >> n)) return INT32_MIN;
-  return x * ((int32_t)1 << n);
+  /* the shifted word (modulo 2^32) is exact iff shifting it back gives x */
+  const int32_t y = (int32_t)((uint32_t)x << n);
+  if ((y >> n) != x) return (x < 0) ? INT32_MIN : INT32_MAX;
+  return y;
 }
 
 static int32_t is_sat(int32_t x) { return (x == INT32_MAX || x == INT32_MIN) ? 1 : 0; }
