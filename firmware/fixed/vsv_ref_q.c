@@ -151,11 +151,11 @@ static uint32_t block_exp(const int64_t *a, int32_t n) {
  * f(i) c[i + j] with f the falling factorial (i + j)! / i! (c[0] = 0 for j = 0 is included as
  * coefficient 0, the caller overwrites it). Block exponent and the stored words, without a
  * second 64-bit array (smaller stack frame of set_demand). */
-static int64_t deriv_coef(const int64_t *c, int32_t j, int32_t i) {
-  int64_t f = 1;
+static inline int64_t deriv_coef(const int64_t *c, int32_t j, int32_t i) {
+  int32_t f = 1; /* <= 7 * 8 * 9 */
   int32_t t;
-  for (t = 1; t <= j; t++) f *= (int64_t)(i + t); /* bounded: j <= 3 */
-  return f * c[i + j];
+  for (t = 1; t <= j; t++) f *= i + t; /* bounded: j <= 3 */
+  return (int64_t)f * c[i + j];
 }
 
 /* block_exp of the n coefficients of derivative j (deriv_coef) */
@@ -181,7 +181,7 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   int64_t c[8], d64, e1, e2, e3;
   uint32_t n_v, n_a, n, r, b;
   uint64_t x;
-  vsv_q_gain_t T1, T2, T3, g, inv1, inv2, inv3;
+  vsv_q_gain_t T1, T2, T3;
   int32_t i;
   if (cfg == NULL || st == NULL) return VSV_E_NULL;
   if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
@@ -204,16 +204,17 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   T1 = vsv_q_gain_norm((int64_t)cfg->tick.k * (int64_t)n, (int32_t)cfg->tick.shift);
   T2 = vsv_q_gain_mul(T1, T1);
   T3 = vsv_q_gain_mul(T2, T1);
-  inv1 = vsv_q_gain_div_u32(cfg->rate, n);
-  inv2 = vsv_q_gain_mul(inv1, inv1);
-  inv3 = vsv_q_gain_mul(inv2, inv1);
+  /* 1/T, 1/T^2, 1/T^3 straight into the state (retargeted to the block formats below; nothing
+   * after this point can fail, and the current sample s is already taken): a smaller frame */
+  st->inv_t1 = vsv_q_gain_div_u32(cfg->rate, n);
+  st->inv_t2 = vsv_q_gain_mul(st->inv_t1, st->inv_t1);
+  st->inv_t3 = vsv_q_gain_mul(st->inv_t2, st->inv_t1);
   /* Coefficients c_i [m per tau^i] in Q31, 64-bit. The first ones carry the current
    * derivatives: c1 = yd' T, c2 = yd'' T^2 / 2, c3 = yd''' T^3 / 6. */
   c[0] = 0;
   c[1] = plan_apply(T1, s.yd_dot, VSV_QF_V_M_S, VSV_QF_Y_M);
-  g = T2;
-  g.shift = (uint8_t)(g.shift + 1u); /* T^2 / 2 */
-  c[2] = plan_apply(g, s.yd_ddot, VSV_QF_A_M_S2, VSV_QF_Y_M);
+  T2.shift = (uint8_t)(T2.shift + 1u); /* T^2 / 2 (T2 is not used after this) */
+  c[2] = plan_apply(T2, s.yd_ddot, VSV_QF_A_M_S2, VSV_QF_Y_M);
   c[3] = plan_apply(vsv_q_gain_div_u32(T3, 6u), s.yd_dddot, VSV_QF_J_M_S3, VSV_QF_Y_M);
   /* End conditions p(1) = demand and zero first, second and third derivatives at tau = 1
    * (the float generator's inverse of the 4x4 system), formed exactly in 64 bits, scaled by
@@ -233,13 +234,13 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   for (i = 0; i < 8; i++) st->p0[i] = (i == 0) ? 0 : to_block(c[i], b);
   b = block_exp_d(c, 1, 7);
   for (i = 0; i < 7; i++) st->p1[i] = to_block(deriv_coef(c, 1, i), b);
-  st->inv_t1 = vsv_q_gain_retarget(inv1, 31 - (int32_t)b, VSV_QF_V_M_S);
+  st->inv_t1 = vsv_q_gain_retarget(st->inv_t1, 31 - (int32_t)b, VSV_QF_V_M_S);
   b = block_exp_d(c, 2, 6);
   for (i = 0; i < 6; i++) st->p2[i] = to_block(deriv_coef(c, 2, i), b);
-  st->inv_t2 = vsv_q_gain_retarget(inv2, 31 - (int32_t)b, VSV_QF_A_M_S2);
+  st->inv_t2 = vsv_q_gain_retarget(st->inv_t2, 31 - (int32_t)b, VSV_QF_A_M_S2);
   b = block_exp_d(c, 3, 5);
   for (i = 0; i < 5; i++) st->p3[i] = to_block(deriv_coef(c, 3, i), b);
-  st->inv_t3 = vsv_q_gain_retarget(inv3, 31 - (int32_t)b, VSV_QF_J_M_S3);
+  st->inv_t3 = vsv_q_gain_retarget(st->inv_t3, 31 - (int32_t)b, VSV_QF_J_M_S3);
   st->c0 = s.yd;
   st->target = demand;
   st->k = 0u;
