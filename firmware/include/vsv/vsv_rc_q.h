@@ -59,7 +59,7 @@
  *
  * Cost per tick (RC law only) on Cortex-M0+: 31 two-MULS products, two boundary-layer sines,
  * one sine and one cosine (16x16 MULS), one 32x32 product, no division for equal areas (two
- * with S1 != S2); measured in docs/fixed-point.md (998 instructions, median, SIL trace).
+ * with S1 != S2); measured in docs/fixed-point.md (979 instructions, median, SIL trace).
  * State: 4 words + diagnostics. Ownership/threads: as vsv_rc.h.
  */
 #ifndef VSV_RC_Q_H
