@@ -17,12 +17,13 @@ RAM    = Static + Stack: what the image needs of RAM; checked against the RAM bu
 
 Budgets are enforced (--check) for the node image of each core running the law meant for it:
 the float law on the Cortex-M4F, the fixed-point law on the Cortex-M0+. A Cortex-M0+ image
-built with the float law (soft-float; what exists until a fixed-point node does) is reported
-with its verdict but not enforced. Bench images are reported for reference only.
+built with the float law (soft-float, vsv_fw_<part>.elf; the M0+'s node image is the fixed one)
+is reported with its verdict but not enforced. Bench images are reported for reference only.
 The fixed-point images of an M0+ build (vsv_mcu_build_q.json: the node image on the fixed law
-vsv_fw_q_<part>.elf and its benches) are reported too; the node image's flash budget is enforced
-by --check (it fits since the node is generic over the controller: no float state, no float
-code); its RAM budget only with --check-fixed while it is over (the fixed set_demand's stack).
+vsv_fw_q_<part>.elf and its benches) are reported too; the node image's budgets (flash and RAM)
+are enforced by --check like the M4F node image's (they fit since the node is generic over the
+controller: no float state, no float code, and the fixed set_demand's stack shrank).
+--check-fixed is kept as an accepted no-op for old command lines.
 
 No floating point in the fixed-point images (vsv_fw_q_<part>.elf, vsv_bench_q_<part>.elf): the
 link map (<image>.map) must list no soft-float or libm archive member (libgcc's *sf*/*df*,
@@ -319,10 +320,10 @@ def frames_table(g_paths: dict) -> str:
     return " -> ".join(g_paths)
 
 
-def fixed_images(bd: str, info: dict, enforce: bool) -> list[dict]:
+def fixed_images(bd: str, info: dict) -> list[dict]:
     """The fixed-point images of an M0+ build (vsv_mcu_build_q.json, g0b1/vsv_fixed.cmake): the
-    node image on the fixed law (vsv_fw_q_<part>.elf, budgeted: flash always, RAM only with
-    --check-fixed while it is over budget) and the benches (reference only)."""
+    node image on the fixed law (vsv_fw_q_<part>.elf, budgeted and enforced) and the benches
+    (reference only)."""
     p = Path(bd) / "vsv_mcu_build_q.json"
     if not p.is_file():
         return []
@@ -341,8 +342,7 @@ def fixed_images(bd: str, info: dict, enforce: bool) -> list[dict]:
             r["float_free_checked"] = True
             r["problems"] += float_findings(elf, Elf32(elf))
         r["budgeted"] = key == "fw_q_elf"
-        r["enforced"] = r["budgeted"] and enforce
-        r["enforcement_pending"] = r["budgeted"] and not enforce
+        r["enforced"] = r["budgeted"]
         rows.append(r)
     return rows
 
@@ -355,8 +355,8 @@ def main(argv=None) -> int:
     ap.add_argument("--ram-budget", type=int, default=1024)
     ap.add_argument("--json", help="write the figures as JSON")
     ap.add_argument("--check-fixed", action="store_true",
-                    help="also enforce the RAM budget of the M0+ node image on the fixed law "
-                         "(vsv_fw_q_<part>.elf; its flash budget is enforced by --check)")
+                    help="no-op (kept for old command lines): --check enforces the budgets of "
+                         "the M0+ node image on the fixed law (vsv_fw_q_<part>.elf) too")
     a = ap.parse_args(argv)
     rows, failed = [], []
     try:
@@ -370,7 +370,7 @@ def main(argv=None) -> int:
                 r["budgeted"] = elf == info["fw_elf"]
                 r["enforced"] = r["budgeted"] and r["law_kind"] == intended
                 rows.append(r)
-            rows += fixed_images(bd, info, a.check_fixed)
+            rows += fixed_images(bd, info)
     except (BuildError, ElfError, ReportError, subprocess.CalledProcessError) as e:
         print(f"size_report: error: {e}", file=sys.stderr)
         return 2
@@ -390,14 +390,7 @@ def main(argv=None) -> int:
             verdict = "OK" if not over else "FAIL: " + "; ".join(over)
             if not r["enforced"] and over:
                 verdict = f"over ({'; '.join(over)}), not enforced: {r['law_kind']} law on {r['core']}"
-                if r.get("enforcement_pending"):
-                    # the fixed node image: flash (and the no-float rule) enforced by default,
-                    # RAM only with --check-fixed until it fits
-                    hard = [o for o in over if not o.startswith("RAM ")]
-                    verdict = (f"over ({'; '.join(over)}), RAM not enforced yet (--check-fixed "
-                               f"enforces it)") if not hard else "FAIL: " + "; ".join(over)
-            if over and (r["enforced"] or r["problems"] or
-                         (r.get("enforcement_pending") and r["flash_bytes"] > a.flash_budget)):
+            if over and (r["enforced"] or r["problems"]):
                 failed.append(r["image"])
         elif r["problems"]:
             verdict = "FAIL: " + "; ".join(r["problems"])
