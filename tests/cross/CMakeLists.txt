@@ -21,7 +21,8 @@ set(py ${VSV_VENV_PYTHON})
 if(NOT VSV_ARM_GCC_FOR_TESTS)
   foreach(t cross_budgets cross_startup cross_replay_cortex-m4f cross_replay_cortex-m0plus
           cross_replay_negative_control cross_replay_q_cortex-m0plus
-          cross_replay_q_negative_control)
+          cross_replay_q_negative_control cross_q_primitives_cortex-m0plus
+          cross_q_primitives_negative_control)
     add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} -E echo
              "SKIPPED: arm-none-eabi-gcc not found; install gcc-arm-none-eabi and libnewlib-arm-none-eabi (tools/bootstrap.sh)")
     set_tests_properties(${t} PROPERTIES LABELS cross SKIP_REGULAR_EXPRESSION "SKIPPED:")
@@ -135,6 +136,9 @@ endif()
 #   cross_replay_q_cortex-m0plus    2000 synthetic + edge rows, RC/SMC/HTI, bit for bit
 #   cross_replay_q_sil_trace_cortex-m0plus   the recorded SIL trace (whole 0.6 s) + edge rows
 #   cross_replay_q_negative_control an 8-ulp change of one input must be reported
+#   cross_q_primitives_cortex-m0plus  every vsv_q.h primitive with an Armv6-M path or on the RC's
+#                                   hot path, on the emulated M0+, == exact Python-int reference
+#   cross_q_primitives_negative_control  a 1-LSB change of the reference must be reported per op
 if(TARGET vsv_law_q_convert)
   set(q_incs ${port}/bench ${port}/common ${port}/g0b1)
   add_executable(vsv_mcu_q_config_gen ${src}/tools/mcu/gen_mcu_q_config.c)
@@ -193,3 +197,15 @@ if(TARGET vsv_law_q_convert)
                          FIXTURES_REQUIRED "cross_cortex-m0plus;cross_sil_trace")
   endif()
 endif()
+
+# The Q primitives' Armv6-M code paths (vsv_q.h: adds/subs + bvc asm, vsv_q_mul_w32, ...) directly:
+# vsv_bench_q_prim on the emulated M0+ against an exact integer reference (tools/mcu/prim_check.py,
+# ~490 000 cases, ~30 s of CPU). Needs no host executable.
+add_test(NAME cross_q_primitives_cortex-m0plus
+         COMMAND ${py} ${src}/tools/mcu/prim_check.py ${src}/build/cortex-m0plus)
+set_tests_properties(cross_q_primitives_cortex-m0plus PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED cross_cortex-m0plus TIMEOUT 600)
+add_test(NAME cross_q_primitives_negative_control
+         COMMAND ${py} ${src}/tools/mcu/prim_check.py ${src}/build/cortex-m0plus --perturb)
+set_tests_properties(cross_q_primitives_negative_control PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED cross_cortex-m0plus)

@@ -10,6 +10,7 @@
 
 #include "vsv/vsv_controller.h" /* law kinds */
 #include "vsv/vsv_controller_q.h"
+#include "vsv/vsv_q.h"
 #include "vsv/vsv_q_f32.h"
 #include "vsv/vsv_q_scaling.h"
 
@@ -94,4 +95,67 @@ int32_t vsv_bench_q_law_step(const vsv_bench_q_in_t *in, vsv_bench_q_out_t *out)
   out->u = o.u;
   memcpy(out->ctrl, &o, sizeof o);
   return out->rc;
+}
+
+/* Primitive path (kept in the image by its --undefined entry in g0b1/vsv_fixed.cmake: the
+ * emulator calls it directly). */
+int32_t vsv_bench_q_prim(uint32_t op, int32_t a, int32_t b, int32_t c) {
+  const uint32_t uc = (uint32_t)c;
+  switch (op) {
+    case VSV_BENCH_Q_PRIM_ADD:
+      return vsv_q_add(a, b);
+    case VSV_BENCH_Q_PRIM_SUB:
+      return vsv_q_sub(a, b);
+    case VSV_BENCH_Q_PRIM_NEG:
+      return vsv_q_neg(a);
+    case VSV_BENCH_Q_PRIM_ABS:
+      return vsv_q_abs(a);
+    case VSV_BENCH_Q_PRIM_CLAMP:
+      return vsv_q_clamp(a, b, c);
+    case VSV_BENCH_Q_PRIM_SAT64:
+      return vsv_q_sat64((int64_t)a * (int64_t)4294967296 + (int64_t)(uint32_t)b);
+    case VSV_BENCH_Q_PRIM_SHL:
+      return vsv_q_shl(a, uc);
+    case VSV_BENCH_Q_PRIM_SHR:
+      return vsv_q_shr(a, uc);
+    case VSV_BENCH_Q_PRIM_MUL:
+      return vsv_q_mul(a, b, uc);
+    case VSV_BENCH_Q_PRIM_Q31_MUL:
+      return vsv_q31_mul(a, b);
+    case VSV_BENCH_Q_PRIM_MUL16:
+      if (a < INT16_MIN || a > INT16_MAX || b < INT16_MIN || b > INT16_MAX) break;
+      return vsv_q_mul16((int16_t)a, (int16_t)b, uc);
+    case VSV_BENCH_Q_PRIM_MUL_FAST:
+      if (b < -32767 || b > 32767 || uc > 46u) break;
+      return vsv_q_mul_fast(a, b, uc);
+    case VSV_BENCH_Q_PRIM_G16_APPLY:
+      if (!vsv_q_g16_ok(b)) break;
+      return vsv_q_g16_apply(b, a);
+    case VSV_BENCH_Q_PRIM_G16_APPLY_HI:
+      if (!vsv_q_g16_ok(b) || vsv_q_g16_e(b) < 0) break;
+      return vsv_q_g16_apply_hi(b, a);
+    case VSV_BENCH_Q_PRIM_MUL_Q15:
+      if (b < -32767 || b > 32767) break;
+      return vsv_q_mul_q15(a, b);
+    case VSV_BENCH_Q_PRIM_SINC_X15:
+      if (a < 0 || a > 32767) break;
+      return vsv_q_sinc_hpi_q14_x15(a);
+    case VSV_BENCH_Q_PRIM_SIN_X15:
+      if (a < 0 || a > 32767) break;
+      return vsv_q_sin_hpi_q15_x15(a);
+    case VSV_BENCH_Q_PRIM_COS_X15:
+      if (a < 0 || a > 32767) break;
+      return vsv_q_cos_hpi_q15_x15(a);
+    case VSV_BENCH_Q_PRIM_GAIN_APPLY16:
+      if (uc > 62u) break;
+      {
+        vsv_q_gain_t g;
+        g.k = b;
+        g.shift = (uint8_t)uc;
+        return vsv_q_gain_apply16(g, a);
+      }
+    default:
+      break;
+  }
+  return INT32_MIN;
 }

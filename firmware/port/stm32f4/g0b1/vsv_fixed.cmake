@@ -21,7 +21,7 @@ endif()
 vsv_mcu_image(vsv_bench_q_${part}
     SOURCES bench/vsv_bench_q_main.c bench/vsv_bench_q.c
     LIBS vsv_law_q
-    KEEP vsv_bench_q_law_init vsv_bench_q_law_step)
+    KEEP vsv_bench_q_law_init vsv_bench_q_law_step vsv_bench_q_prim)
 target_include_directories(vsv_bench_q_${part} PRIVATE bench g0b1)
 
 # The node image on the fixed law: the node logic compiled for the fixed-point controller
