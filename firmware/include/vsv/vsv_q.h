@@ -63,9 +63,10 @@ static inline int32_t vsv_q_sat64(int64_t x) {
  *  unsigned arithmetic, where wrapping is defined, and overflow is detected from the signs:
  *  ~6 instructions on Cortex-M0+, no 64-bit arithmetic). Converting the unsigned sum back to
  *  int32_t relies on GCC/Clang's modulo conversion (implementation-defined in C99, 6.3.1.3).
- *  With GCC/Clang (>= 5) the overflow comes from __builtin_add_overflow instead: the same
- *  results (the precision table and the bit-exact replays check it), but the compiler uses the
- *  add's own V flag (adds + bvs on Cortex-M0+: small enough that -Os inlines it). */
+ *  Faster paths, same results (the precision table, the bit-exact host = MCU replays and
+ *  tools/mcu/prim_check.py on the emulated core check it): on Armv6-M (Cortex-M0/M0+) inline
+ *  asm on the add's own V flag (adds + bvc, 2 instructions when no overflow); on other
+ *  GCC/Clang (>= 5) targets __builtin_add_overflow. */
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_add(int32_t a, int32_t b) {
 #if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
   /* Armv6-M (Cortex-M0/M0+): GCC has no add-with-overflow pattern for Thumb-1 and tests the
@@ -316,7 +317,9 @@ static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_g16_apply(vsv_q_g16_t w, int32_t
 
 /**
  * x * w / 2^15 for a Q15 factor w (|w| <= 32767, e.g. a vsv_q_sin_hpi_q15 value), rounding
- * half up, SATURATING (|x w / 2^15| may exceed 2^31 only for |x| near 2^31). Two MULS.
+ * half up. Within the domain |x w / 2^15| <= 2^31 - 2^16, so the result always fits; the two
+ * saturating tests are a guard only (conservative by up to 1 LSB, never reached: tools/mcu/
+ * prim_check.py covers the domain on the M0+). Two MULS.
  */
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_mul_q15(int32_t x, int32_t w) {
   int32_t hi = (x >> 16) * w;
