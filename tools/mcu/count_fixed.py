@@ -11,9 +11,9 @@ Loads vsv_bench_q_<part>.elf (firmware/port/stm32f4/g0b1/vsv_fixed.cmake), repla
                     (RC <= 1,000 instructions per tick on M0+) is printed for both;
   reference, estimator = vsv_ref_q_step, vsv_vel_est_q_step inside the controller step;
   node tick       = (RC, when the build has vsv_bench_nq_<part>.elf) vsv_node_on_frame x n +
-                    vsv_node_tick of the node logic on the fixed-point adapter
-                    (g0b1/vsv_controller_on_q.c): decode/E2E of the sensor frames (float codec,
-                    soft float), binary32 -> Q, the fixed controller, Q -> float, encode.
+                    vsv_node_tick of the node logic on the fixed binding (vsv_node_q,
+                    vsv/vsv_node_ctl.h): E2E check + raw decode of the sensor frames, exact
+                    integer scaling to Q, the fixed controller, VSV_CMD encoded from Q14.17.
 Tick 0 (the first step after init) is included; set_demand ticks are outside the counted
 function (the bench calls set_demand before the step). --profile LAW: exclusive attribution
 per function inside vsv_controller_q_step (median per tick). A benchmark: prints, never fails
@@ -104,7 +104,7 @@ def main_fixed(a, inp) -> int:
                 results.append({"core": info["core"], "what": what, "law": law, "function": fn,
                                 "stats": _stats(c[fn]), "fixed": True})
         if info.get("bench_nq_elf") and "rc" in laws:
-            # the node image's path: node logic + float-API adapter (vsv_controller_on_q.c)
+            # the node image's path: node logic on the fixed binding (vsv_node_q)
             emu = McuEmulator(info["bench_nq_elf"], info["core"])
             _, c = run_node(emu, "rc", inp)
             results.append({"core": info["core"], "what": "node tick", "law": "rc",
@@ -122,7 +122,7 @@ def main_fixed(a, inp) -> int:
         mn, md, mx = r["stats"]
         extra = ""
         if r["what"] == "node tick":
-            extra = (f"[vsv_bench_nq: node logic + g0b1/vsv_controller_on_q.c; tick 0 (activation): "
+            extra = (f"[vsv_bench_nq: node logic on the fixed binding (vsv_node_q); tick 0 (activation): "
                      f"{r['activation_tick']}; measured stack of vsv_bench_node_run: {r['measured_stack_bytes']} B]")
         print(f"{r['core']:<15}{r['what']:<17}{r['law']:<6}{r['function']:<24}{mn:>7}{md:>8}{mx:>7}  {tgt}{extra}")
     if a.profile:

@@ -39,8 +39,11 @@ from elf32 import ElfError  # noqa: E402
 from inputs import InputError, load  # noqa: E402
 from mcu_build import BuildError, load_build  # noqa: E402
 
-TARGETS = {("cortex-m4f", "controller step", "rc"): 250, ("cortex-m4f", "node tick", "rc"): 600,
-           ("cortex-m0plus", "controller step", "rc"): 1000}
+# Issue 4: "RC law <= 250 instructions per tick on Cortex-M4F (float), <= 1,000 on M0+ (fixed);
+# whole node tick <= 600 on M4F". Printed against the law alone (vsv_rc_step) and, as the strict
+# reading, against the controller step (law + velocity estimator + reference + checks).
+TARGETS = {("cortex-m4f", "law only", "rc"): 250, ("cortex-m4f", "controller step", "rc"): 250,
+           ("cortex-m4f", "node tick", "rc"): 600, ("cortex-m0plus", "controller step", "rc"): 1000}
 
 
 def stats(xs: list[int]) -> tuple[int, int, int]:
@@ -205,6 +208,8 @@ def main(argv=None) -> int:
             tgt = f"(<= {t} is the fixed law's target; this is the float law, soft-float)"
         elif t and (r["law"] == "rc" or r["what"] == "node tick"):
             tgt = f"<= {t}: {'met' if r['stats'][2] <= t else 'NOT met'} (max)"
+            if r["what"] == "controller step":
+                tgt += " [strict reading: law + estimator + reference + checks]"
         else:
             tgt = ""
         mn, md, mx = r["stats"]

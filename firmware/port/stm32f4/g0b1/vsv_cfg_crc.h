@@ -2,10 +2,12 @@
  * @file vsv_cfg_crc.h
  * @brief CRC-32 (IEEE 802.3, reflected 0xEDB88320, init/xorout 0xFFFFFFFF) of a float
  *        controller configuration's bytes: ties the generated fixed-point tables
- *        (vsv_mcu_q_config_gen.h) to the float configuration they were converted from, so the
- *        fixed-point node adapter (vsv_controller_on_q.c) refuses any other float config.
+ *        (vsv_mcu_q_config_gen.h) to the float configuration they were converted from: the
+ *        generator records it (tools/mcu/gen_mcu_q_config.c), and the host test
+ *        cross_mcu_q_config_current fails when the checked-in tables (CRC included) differ from
+ *        a regeneration from params/ (the MCU image itself no longer checks it).
  *        vsv_controller_config_t has only 4-byte members (no padding), identical on the host
- *        and on Arm EABI. Bitwise (no table): ~10 instructions per bit, run at init only.
+ *        and on Arm EABI. Bitwise (no table): run by the host generator only.
  */
 #ifndef VSV_CFG_CRC_H
 #define VSV_CFG_CRC_H
