@@ -12,7 +12,6 @@
 #include "vsv_port_part.h"
 
 #define FDCAN_WAIT_LIMIT 1000000u
-#define FDCAN_PCLK_HZ 16000000u
 
 static uint32_t wait_cccr(uint32_t mask, uint32_t want) {
   for (uint32_t i = 0u; i < FDCAN_WAIT_LIMIT; ++i) {
@@ -25,7 +24,7 @@ static uint32_t wait_cccr(uint32_t mask, uint32_t want) {
 
 int32_t vsv_part_can_init(uint32_t bitrate_bps) {
   vsv_can_timing_t t;
-  if (vsv_can_timing(FDCAN_PCLK_HZ, bitrate_bps, 512u, 256u, 128u, &t) != 0) {
+  if (vsv_can_timing(g_g0b1_pclk_hz, bitrate_bps, 512u, 256u, 128u, &t) != 0) {
     return -1;
   }
   G0_RCC_IOPENR |= G0_RCC_IOPENR_GPIOAEN;

@@ -17,6 +17,32 @@
 #define G0_RCC_IOPENR_GPIOAEN (1u << 0)
 #define G0_RCC_APBENR1_FDCANEN (1u << 12)
 #define G0_RCC_CCIPR2_FDCANSEL_MASK (3u << 8) /* 00 = PCLK */
+#define G0_RCC_PLLCFGR VSV_REG32(G0_RCC_BASE + 0x0Cu)
+#define G0_RCC_CR_PLLON (1u << 24)
+#define G0_RCC_CR_PLLRDY (1u << 25)
+#define G0_RCC_CFGR_SW_MASK (7u << 0)
+#define G0_RCC_CFGR_SW_PLLR (2u << 0)
+#define G0_RCC_CFGR_SWS_MASK (7u << 3)
+#define G0_RCC_CFGR_SWS_PLLR (2u << 3)
+/* PLLCFGR fields (RM0444 5.4.4): PLLSRC [1:0] (10 = HSI16), PLLM [6:4] (M = PLLM + 1),
+ * PLLN [14:8], PLLP [21:17] (/ (PLLP + 1)), PLLQ [27:25] (/ (PLLQ + 1)), PLLREN bit 28,
+ * PLLR [31:29] (/ (PLLR + 1)); P and Q outputs stay disabled (PLLPEN bit 16, PLLQEN bit 24). */
+#define G0_RCC_PLLCFGR_PLLSRC_HSI16 (2u << 0)
+#define G0_RCC_PLLCFGR_PLLM(m) (((uint32_t)(m) - 1u) << 4)
+#define G0_RCC_PLLCFGR_PLLN(n) ((uint32_t)(n) << 8)
+#define G0_RCC_PLLCFGR_PLLP(p) (((uint32_t)(p) - 1u) << 17)
+#define G0_RCC_PLLCFGR_PLLQ(q) (((uint32_t)(q) - 1u) << 25)
+#define G0_RCC_PLLCFGR_PLLREN (1u << 28)
+#define G0_RCC_PLLCFGR_PLLR(r) (((uint32_t)(r) - 1u) << 29)
+
+/* FLASH (RM0444 3.7.1): ACR LATENCY [2:0], PRFTEN bit 8, ICEN bit 9 */
+#define G0_FLASH_ACR VSV_REG32(0x40022000u)
+#define G0_FLASH_ACR_LATENCY_MASK (7u << 0)
+#define G0_FLASH_ACR_PRFTEN (1u << 8)
+#define G0_FLASH_ACR_ICEN (1u << 9)
+
+/** PCLK after vsv_part_clock_init() [Hz] (the FDCAN kernel clock). */
+extern uint32_t g_g0b1_pclk_hz;
 
 /* GPIOA on the IOPORT bus (FDCAN1_RX = PA11, FDCAN1_TX = PA12, AF3) */
 #define G0_GPIOA_BASE 0x50000000u
