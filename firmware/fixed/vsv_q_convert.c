@@ -249,6 +249,9 @@ int32_t vsv_controller_q_config_from_float(const vsv_controller_config_t *f,
       (f->law == VSV_LAW_RC && f->rc.tick_s != f->tick_s)) {
     return CFG_ERR(VSV_CTRL_F_TICK_MISMATCH);
   }
+  /* The fixed-point controller has no motor-speed prefilter (docs/control-law.md §12): only
+   * L = 1 (off) converts; anything else (also NaN) is a config error naming the field. */
+  if (!(f->omega_filter_gain == 1.0f)) return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
   q->law = (uint32_t)f->law;
   if (!pos(f->u_max_v)) return CFG_ERR(VSV_CTRL_F_UMAX);
   TRY_SIG(f->u_max_v, VSV_QF_VOLT_V, &q->u_max, VSV_CTRL_F_UMAX);

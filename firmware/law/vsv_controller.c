@@ -1,6 +1,7 @@
 /* Controller dispatch: see vsv_controller.h. */
 #include "vsv/vsv_controller.h"
 
+#include "controller_internal.h"
 #include "law_util.h"
 #include "ref_internal.h"
 #include "vel_est_internal.h"
@@ -34,6 +35,23 @@ static int32_t check_top(const vsv_controller_config_t *cfg) {
       (cfg->law == VSV_LAW_RC && cfg->rc.tick_s != cfg->tick_s) ||
       (cfg->law == VSV_LAW_RC_LITERAL && cfg->rc_literal.tick_s != cfg->tick_s)) {
     return VSV_CFG_ERR(VSV_CTRL_F_TICK_MISMATCH);
+  }
+  /* motor-speed prefilter gain L in (0, 1] (NaN fails both comparisons) */
+  if (!(cfg->omega_filter_gain > 0.0f && cfg->omega_filter_gain <= 1.0f)) {
+    return VSV_CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
+  }
+  if (cfg->omega_filter_gain < 1.0f) {
+    /* the prefilter's motor model is the RC's (cfg->rc), whatever law runs */
+    const vsv_rc_config_t *m = &cfg->rc;
+    if (!vsv_positive(m->S1_m2)) return VSV_CFG_ERR(VSV_RC_F_S1);
+    if (!vsv_positive(m->S2_m2)) return VSV_CFG_ERR(VSV_RC_F_S2);
+    if (!vsv_positive(m->kq_m3_rad)) return VSV_CFG_ERR(VSV_RC_F_KQ);
+    if (!vsv_positive(m->km_nm_v)) return VSV_CFG_ERR(VSV_RC_F_KM);
+    if (!vsv_positive(m->Ja_kgm2)) return VSV_CFG_ERR(VSV_RC_F_JA);
+    if (!vsv_nonneg(m->Bm_nms_rad)) return VSV_CFG_ERR(VSV_RC_F_BM);
+    if (!vsv_in_range(m->pump_torque_coupling, 0.0f, 1.0f)) {
+      return VSV_CFG_ERR(VSV_RC_F_COUPLING);
+    }
   }
   return VSV_OK;
 }
@@ -79,6 +97,8 @@ int32_t vsv_controller_init(const vsv_controller_config_t *cfg, vsv_controller_s
   }
   st->ticks = 0u;
   st->u_prev_v = 0.0f;
+  st->omega_f_rad_s = 0.0f;
+  st->omega_f_started = 0u;
   /* The RC needs the flow gain G(y) the estimator computes anyway: hand it over when both
    * configs hold the same design model (equal values give the same G bit for bit). */
   st->flow_gain_share =
@@ -127,6 +147,28 @@ static int32_t fault_tick(vsv_controller_state_t *st, vsv_controller_out_t *out,
   st->u_prev_v = 0.0f;
   vsv_rc_notify_output(&st->rc, 0.0f);
   return VSV_OK;
+}
+
+/* The motor-speed prefilter (vsv_controller.h step 1a, docs/control-law.md §12): a one-step
+ * prediction with the RC's motor model from the applied voltage of the last tick, corrected by
+ * L times the innovation. Called only for L < 1 on an accepted tick. */
+float vsv_controller_omega_prefilter(const vsv_controller_config_t *cfg,
+                                     vsv_controller_state_t *st, float w_meas, float x2_n) {
+  const vsv_rc_config_t *m = &cfg->rc;
+  float wf, s_bar, torque, w_pred;
+  if (st->omega_f_started == 0u) {
+    st->omega_f_started = 1u;
+    wf = w_meas;
+  } else {
+    wf = st->omega_f_rad_s;
+    s_bar = 0.5f * (m->S1_m2 + m->S2_m2);
+    torque = m->km_nm_v * st->u_prev_v - m->Bm_nms_rad * wf -
+             m->pump_torque_coupling * m->kq_m3_rad * x2_n / s_bar;
+    w_pred = wf + cfg->tick_s * torque / m->Ja_kgm2;
+    wf = w_pred + cfg->omega_filter_gain * (w_meas - w_pred);
+  }
+  st->omega_f_rad_s = wf;
+  return wf;
 }
 
 #if defined(__GNUC__)
@@ -185,6 +227,10 @@ VSV_CTRL_INLINE int32_t step_body(const vsv_controller_config_t *cfg, vsv_contro
     out->ydot_est_m_s = st->est.vhat_m_s;
     out->ydot_used_m_s = 0.0f;
     return fault_tick(st, out, status);
+  }
+  /* 1a. motor-speed prefilter: skipped (one branch) at L = 1 */
+  if (VSV_UNLIKELY(cfg->omega_filter_gain != 1.0f)) {
+    in.omega_rad_s = vsv_controller_omega_prefilter(cfg, st, in.omega_rad_s, in.force_n);
   }
   /* 2. velocity estimate */
   rc = vsv_vel_est_tick(&cfg->est, &st->est, in.y_m, in.omega_rad_s, &vhat);
@@ -293,6 +339,7 @@ static const field_name_t k_fields[] = {
     {VSV_CTRL_F_YMIN, "y_min_m"}, {VSV_CTRL_F_YMAX, "y_max_m"},
     {VSV_CTRL_F_FMAX, "force_max_n"}, {VSV_CTRL_F_WMAX, "omega_max_rad_s"},
     {VSV_CTRL_F_TICK_MISMATCH, "tick_s (ref/est/rc tick_s differ from tick_s)"},
+    {VSV_CTRL_F_OMEGA_FILTER, "omega_filter_gain (must be in (0, 1]; the fixed-point controller: 1 only)"},
     {VSV_REF_F_TICK, "ref.tick_s"}, {VSV_REF_F_RISE, "ref.rise_time_s"},
     {VSV_REF_F_VMAX, "ref.v_max_m_s"}, {VSV_REF_F_AMAX, "ref.a_max_m_s2"},
     {VSV_REF_F_YMIN, "ref.y_min_m"}, {VSV_REF_F_YMAX, "ref.y_max_m"},

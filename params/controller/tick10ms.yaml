@@ -13,6 +13,7 @@ values:
   meas_y_margin_m: 0.005
   meas_force_max_n: 3.0e5
   meas_omega_max_rad_s: 2000
+  omega_filter_gain: 1.0
   hti_kh1_v_kgm: 35440
   hti_kh2_v_s_kgm: 851
   smc_ks1_v: 8000

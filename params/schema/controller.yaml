@@ -14,6 +14,7 @@ parameters:
   meas_y_margin_m: {unit: "m", min: 0, max: 1, description: "Position measurements outside [-margin, l + margin] are a range fault"}
   meas_force_max_n: {unit: "N", min: 1, max: 1.0e8, description: "|force| above this is a range fault"}
   meas_omega_max_rad_s: {unit: "rad/s", min: 1, max: 1.0e7, description: "|omega| above this is a range fault"}
+  omega_filter_gain: {unit: "1", min: 1.0e-6, max: 1, description: "Motor-speed prefilter: per-tick correction gain L in (0, 1] of the model-predicted omega (omega_f = omega_pred + L (omega_meas - omega_pred), the RC's motor model, used by the estimator and every law); 1 = off (bit-identical to no filter). docs/control-law.md §12"}
   hti_kh1_v_kgm: {unit: "V/(kg m)", min: 0, max: 1.0e9, description: "HTI gain on z11 = m (y - yd) (Table 2: 35440)"}
   hti_kh2_v_s_kgm: {unit: "V s/(kg m)", min: 0, max: 1.0e9, description: "HTI gain on z12 = m (y' - yd') (Table 2: 851)"}
   smc_ks1_v: {unit: "V", min: 0, max: 1.0e9, description: "SMC switching amplitude (Table 2: 8000)"}

@@ -52,6 +52,7 @@ vsv_controller_config_t controller_config() {
   c.y_max_m = 0.3f;
   c.force_max_n = 80000.0f;
   c.omega_max_rad_s = 800.0f;
+  c.omega_filter_gain = 1.0f; /* motor-speed prefilter off */
   c.ref = vsv_ref_config_t{tick, 0.2f, 0.1f, 2.0f, 0.0f, 0.3f};
   c.est.tick_s = tick;
   c.est.mode = VSV_VEL_EST_FLOW;

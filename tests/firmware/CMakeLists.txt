@@ -15,3 +15,9 @@ foreach(t test_law_blocks test_law_poles test_law_config test_law_closed_loop te
     vsv_host_flags(${t})
   endif()
 endforeach()
+
+# The motor-speed prefilter (docs/control-law.md §12), with the fixed-point converter's
+# rejection of L != 1 (hence vsv_law_q).
+vsv_add_gtest(test_omega_filter LABEL firmware SOURCES test_omega_filter.cpp
+              LIBS vsv_law vsv_law_q_convert vsv_law_q vsv_controller_config)
+vsv_host_flags(test_omega_filter)

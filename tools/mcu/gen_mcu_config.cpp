@@ -85,7 +85,8 @@ int generate(const std::string& params_dir, const std::string& out_path) {
     << in << ".u_max_v = " << hexf(k.u_max_v) << ", \\\n" << in << ".y_min_m = " << hexf(k.y_min_m)
     << ", \\\n" << in << ".y_max_m = " << hexf(k.y_max_m) << ", \\\n" << in
     << ".force_max_n = " << hexf(k.force_max_n) << ", \\\n" << in
-    << ".omega_max_rad_s = " << hexf(k.omega_max_rad_s) << "\n\n";
+    << ".omega_max_rad_s = " << hexf(k.omega_max_rad_s) << ", \\\n" << in
+    << ".omega_filter_gain = " << hexf(k.omega_filter_gain) << "\n\n";
   o << "#define VSV_MCU_GEN_REF "
     << init_list({F(k.ref, tick_s), F(k.ref, rise_time_s), F(k.ref, v_max_m_s),
                   F(k.ref, a_max_m_s2), F(k.ref, y_min_m), F(k.ref, y_max_m)}, in)

@@ -25,13 +25,22 @@
  *     trust in any measurement), the estimator is not updated, the
  *     reference still advances (time goes on), and step returns VSV_OK. The fault is not
  *     latched here: the next valid tick resumes the law (latching is the node's job).
+ *  1a. motor-speed prefilter (only when omega_filter_gain L < 1; docs/control-law.md §12):
+ *     w_pred = w_f + T (km u_prev - Bm w_f - c kq x2 / S) / Ja   (the RC's motor model,
+ *     u_prev = the voltage applied over the last tick, 0 V after a fault tick, x2 = this
+ *     tick's force, S = (S1 + S2)/2), w_f = w_pred + L (w_meas - w_pred); the first accepted
+ *     tick sets w_f = w_meas. Every later block (estimator and law) sees w_f instead of
+ *     omega_rad_s. A rejected tick (step 1) holds w_f. L = 1 skips the block (one branch):
+ *     bit-identical to the controller without it.
  *  2. the velocity estimator (vsv_vel_est.h) gives ydot_est_m_s (fed to every law);
  *  3. the reference sample of this tick (vsv_ref.h);
  *  4. the law (vsv_rc.h, vsv_smc.h, vsv_hti.h) gives u_unsat_v;
  *  5. a non-finite result -> VSV_STATUS_FAULT_INTERNAL and 0 V; |u| > u_max_v ->
  *     VSV_STATUS_SATURATED and u = +-u_max_v.  out.u_v is always finite, |u_v| <= u_max_v.
  *
- * Config errors: init returns VSV_E_CONFIG_BASE - field. Field numbers: 1..9 below; 10..19
+ * Config errors: init returns VSV_E_CONFIG_BASE - field. Field numbers: 1..9 below
+ * (9 = omega_filter_gain not in (0, 1], or L < 1 with an invalid rc motor model: the rc
+ * field's own code); 10..19
  * reference (vsv_ref.h); 20..29 estimator (vsv_vel_est.h); 40..49 HTI; 50..59 SMC; 60..101 RC
  * (VSV_RC_F_*); 160..201 RC-literal (RC field + 100). vsv_controller_config_field_name() names a code.
  * Only the selected law's config is checked (the others may be left zeroed).
@@ -60,7 +69,8 @@ typedef enum { VSV_LAW_RC = 0, VSV_LAW_RC_LITERAL = 1, VSV_LAW_SMC = 2, VSV_LAW_
 
 enum {
   VSV_CTRL_F_TICK = 1, VSV_CTRL_F_LAW = 2, VSV_CTRL_F_UMAX = 3, VSV_CTRL_F_YMIN = 4,
-  VSV_CTRL_F_YMAX = 5, VSV_CTRL_F_FMAX = 6, VSV_CTRL_F_WMAX = 7, VSV_CTRL_F_TICK_MISMATCH = 8
+  VSV_CTRL_F_YMAX = 5, VSV_CTRL_F_FMAX = 6, VSV_CTRL_F_WMAX = 7, VSV_CTRL_F_TICK_MISMATCH = 8,
+  VSV_CTRL_F_OMEGA_FILTER = 9
 };
 
 typedef struct {
@@ -71,6 +81,10 @@ typedef struct {
   float y_max_m;             /**< highest plausible position measurement [m] > y_min_m */
   float force_max_n;         /**< |force_n| above this is a range fault [N] > 0 */
   float omega_max_rad_s;     /**< |omega_rad_s| above this is a range fault [rad/s] > 0 */
+  float omega_filter_gain;   /**< motor-speed prefilter correction gain L [1] in (0, 1];
+                                  1 = off (the measured omega goes to every block unchanged).
+                                  L < 1 uses the motor model of `rc` (km, Ja, Bm, pump-torque
+                                  coupling, kq, S1, S2), which init then checks for every law */
   vsv_ref_config_t ref;      /**< reference generator */
   vsv_vel_est_config_t est;  /**< velocity estimator */
   vsv_rc_config_t rc;        /**< VSV_LAW_RC */
@@ -87,6 +101,9 @@ typedef struct {
   float u_prev_v;            /**< output of the previous step [V] */
   float flow_gain_share;     /**< 1: the RC takes G(y) from the estimator (same design model
                                   in both configs, checked by init), else 0 */
+  float omega_f_rad_s;       /**< prefiltered motor speed of the last accepted tick [rad/s]
+                                  (unused when omega_filter_gain = 1) */
+  uint32_t omega_f_started;  /**< 0 until the first accepted tick sets omega_f = omega_meas */
   uint32_t magic;
 } vsv_controller_state_t;
 

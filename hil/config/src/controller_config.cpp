@@ -44,6 +44,7 @@ vsv_controller_config_t build_controller_config(const vsv::ParamSet& plant_set,
   k.y_max_m = f(p.l_m + c.get("meas_y_margin_m"));
   k.force_max_n = f(c.get("meas_force_max_n"));
   k.omega_max_rad_s = f(c.get("meas_omega_max_rad_s"));
+  k.omega_filter_gain = f(c.get("omega_filter_gain"));
 
   k.ref.tick_s = k.tick_s;
   k.ref.rise_time_s = f(c.get("ref_rise_time_s"));

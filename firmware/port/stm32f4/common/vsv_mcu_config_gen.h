@@ -12,7 +12,8 @@
     .y_min_m = -0x1.47ae14p-8f /* -0.00499999989 */, \
     .y_max_m = 0x1.3851ecp-2f /* 0.305000007 */, \
     .force_max_n = 0x1.24f8p+18f /* 300000 */, \
-    .omega_max_rad_s = 0x1.f4p+10f /* 2000 */
+    .omega_max_rad_s = 0x1.f4p+10f /* 2000 */, \
+    .omega_filter_gain = 0x1p+0f /* 1 */
 
 #define VSV_MCU_GEN_REF { \
     .tick_s = 0x1.0624dep-10f /* 0.00100000005 */, \

@@ -7,7 +7,7 @@
 #define VSV_MCU_Q_CONFIG_GEN_H
 
 /* CRC-32 of the float config (law RC) the table was converted from */
-#define VSV_MCU_Q_GEN_RC_FLOAT_CRC32 0x81ED5AE7u
+#define VSV_MCU_Q_GEN_RC_FLOAT_CRC32 0xB5575AF2u
 #define VSV_MCU_Q_GEN_RC \
   { \
     .law = 0u, \
@@ -97,7 +97,7 @@
   }
 
 /* CRC-32 of the float config (law SMC) the table was converted from */
-#define VSV_MCU_Q_GEN_SMC_FLOAT_CRC32 0x5B6CB26Du
+#define VSV_MCU_Q_GEN_SMC_FLOAT_CRC32 0xD4DC1F75u
 #define VSV_MCU_Q_GEN_SMC \
   { \
     .law = 2u, \
@@ -187,7 +187,7 @@
   }
 
 /* CRC-32 of the float config (law HTI) the table was converted from */
-#define VSV_MCU_Q_GEN_HTI_FLOAT_CRC32 0x362C4628u
+#define VSV_MCU_Q_GEN_HTI_FLOAT_CRC32 0x09A13E96u
 #define VSV_MCU_Q_GEN_HTI \
   { \
     .law = 3u, \

@@ -1,0 +1,55 @@
+# The default set (default.yaml) plus the motor-speed prefilter with L = 0.3 (the value of the
+# docs/control-law.md §12 prototype, not tuned): a quieter drive voltage for every law.
+schema: controller
+name: quiet
+description: "Default set + motor-speed prefilter omega_filter_gain = 0.3 (docs/control-law.md §12, requirement R-V)"
+values:
+  ref_rise_time_s: 0.2
+  ref_v_max_m_s: 0.2
+  ref_a_max_m_s2: 10.0
+  est_mode: 0
+  est_w0_rad_s: 31.4
+  est_zeta: 1.0
+  meas_y_margin_m: 0.005
+  meas_force_max_n: 3.0e5
+  meas_omega_max_rad_s: 2000
+  omega_filter_gain: 0.3
+  hti_kh1_v_kgm: 35440
+  hti_kh2_v_s_kgm: 851
+  smc_ks1_v: 8000
+  smc_ks2: 1
+  smc_ks3_s: 0.1
+  smc_eps_kgm: 0.1
+  rc_k11: 576
+  rc_k12: 26.4
+  rc_k2: 100
+  rc_k3: 30
+  rc_beta1: 9.95e4
+  rc_beta2: 10
+  rc_eps1: 0.0469
+  rc_eps2: 1000
+  rc_eps3: 4.16
+  rc_q11: 1.0
+  rc_q12: 3.65e-4
+  rc_q2: 2.0e-4
+  rc_q3: 1.0
+  rc_load_est_w_rad_s: 188
+  rc_dist_bw_rad_s: 31.4
+  rc_vel_err_max_m_s: 2.0e-4
+  lit_k11: 140000
+  lit_k12: 100
+  lit_k2: 10
+  lit_k3: 0.005
+  lit_beta1: 1000
+  lit_beta2: 300
+  lit_eps1: 0.35
+  lit_eps2: 0.01
+  lit_eps3: 5
+  design_dFf_max_n: 300
+  design_dF_max_n: 120
+  design_dQc1_max_m3_s: 1.2e-6
+  design_dQc2_max_m3_s: 1.2e-6
+  design_ddq_max_m3_s: 1.2e-5
+  design_dQ_max_m3_s: 6.0e-6
+  design_dTb_max_n_m: 6.0
+  design_dkm_max_n_m_v: 0.25
