@@ -60,6 +60,7 @@ struct Simulator::Impl {
   ScenarioParams sc;
   SimOptions opt;
   Uncertainty unc;
+  Uncertainty::KnotCache knots;  // the callbacks' knot cache (bit-identical to unc.at(t))
 
   // SUNDIALS objects, in construction order (destroyed in reverse: CVODE memory first).
   sun::Context ctx;
@@ -104,9 +105,9 @@ struct Simulator::Impl {
     if (!opt.split_motor_lag) return 0.0;
     return phi_k + (phi_inf - phi_k) * (-std::expm1(-lag_rate * (t - t_k)));
   }
-  double phidot_at(double t) const {
+  double phidot_from(double phi) const {
     if (!opt.split_motor_lag) return 0.0;
-    return (km_k * u_applied_v - p.Bm_n_m_s_rad * phi_at(t)) / p.Ja_kg_m2;
+    return (km_k * u_applied_v - p.Bm_n_m_s_rad * phi) / p.Ja_kg_m2;
   }
   // Physical state from the solver state at time t.
   void physical(const double* xs, double t, double* xp) const {
@@ -116,12 +117,16 @@ struct Simulator::Impl {
 
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
+    // φ(t) once per call (it was evaluated twice: for ω and for φ̇).
+    const double phi = self->phi_at(t);
+    const double* xs = N_VGetArrayPointer(yv);
     double x[kNumStates];
-    self->physical(N_VGetArrayPointer(yv), t, x);
+    for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];
+    x[kOmega] = xs[kOmega] + phi;
     double* dx = N_VGetArrayPointer(ydot);
-    const Disturbances d = self->unc.at(t);
+    const Disturbances d = self->unc.at(t, self->knots);
     if (!eha_rhs(self->p, self->mode, self->u_applied_v, d, x, dx)) return 1;  // recoverable
-    dx[kOmega] -= self->phidot_at(t);
+    dx[kOmega] -= self->phidot_from(phi);
     for (int i = 0; i < kNumStates; ++i)
       if (!std::isfinite(dx[i])) return 1;
     return 0;
@@ -132,7 +137,7 @@ struct Simulator::Impl {
     auto* self = static_cast<Impl*>(user);
     double x[kNumStates];
     self->physical(N_VGetArrayPointer(yv), t, x);  // ∂/∂ω̃ = ∂/∂ω: same Jacobian
-    const Disturbances d = self->unc.at(t);
+    const Disturbances d = self->unc.at(t, self->knots);
     double j[kNumStates][kNumStates];
     if (!eha_jacobian(self->p, self->mode, self->u_applied_v, d, x, j)) return 1;
     for (int c = 0; c < kNumStates; ++c) {
@@ -151,11 +156,11 @@ struct Simulator::Impl {
         g[1] = self->p.l_m - x[kY];
         break;
       case RodMode::HeldLow:
-        g[0] = net_force_at_rest_n(self->p, x, self->unc.at(t));
+        g[0] = net_force_at_rest_n(self->p, x, self->unc.at(t, self->knots));
         g[1] = 1.0;
         break;
       case RodMode::HeldHigh:
-        g[0] = -net_force_at_rest_n(self->p, x, self->unc.at(t));
+        g[0] = -net_force_at_rest_n(self->p, x, self->unc.at(t, self->knots));
         g[1] = 1.0;
         break;
     }
@@ -451,19 +456,24 @@ struct Simulator::Impl {
     double* xs = y.data();
     double x[kNumStates];
     physical(xs, t_s, x);
-    std::ostringstream bad;
-    bad.precision(6);
-    for (int i = 0; i < kNumStates; ++i)
-      if (!std::isfinite(x[i])) bad << "state " << i << " is not finite; ";
     const double pmin = std::min(x[kP1], x[kP2]);
     const double pmax = std::max(x[kP1], x[kP2]);
-    if (pmin <= 0.0) bad << "absolute pressure " << pmin << " Pa <= 0 (cavitation beyond the boost circuit); ";
-    if (pmax > p.burst_pressure_pa) bad << "pressure " << pmax << " Pa exceeds burst_pressure_pa; ";
-    if (std::fabs(x[kOmega]) > p.omega_max_rad_s) bad << "motor speed " << x[kOmega] << " rad/s exceeds omega_max_rad_s; ";
     const double tol_y = 1e-9 * p.l_m + 10.0 * opt.atol_y_m;
-    if (x[kY] < -tol_y || x[kY] > p.l_m + tol_y) bad << "rod position " << x[kY] << " m outside the stroke; ";
-    const std::string b = bad.str();
-    if (!b.empty()) {
+    bool finite = true;
+    for (int i = 0; i < kNumStates; ++i) finite = finite && std::isfinite(x[i]);
+    // The message stream is only built when a check fails (an ostringstream per tick costs
+    // about as much as a solver step).
+    if (!finite || pmin <= 0.0 || pmax > p.burst_pressure_pa || std::fabs(x[kOmega]) > p.omega_max_rad_s ||
+        x[kY] < -tol_y || x[kY] > p.l_m + tol_y) {
+      std::ostringstream bad;
+      bad.precision(6);
+      for (int i = 0; i < kNumStates; ++i)
+        if (!std::isfinite(x[i])) bad << "state " << i << " is not finite; ";
+      if (pmin <= 0.0) bad << "absolute pressure " << pmin << " Pa <= 0 (cavitation beyond the boost circuit); ";
+      if (pmax > p.burst_pressure_pa) bad << "pressure " << pmax << " Pa exceeds burst_pressure_pa; ";
+      if (std::fabs(x[kOmega]) > p.omega_max_rad_s) bad << "motor speed " << x[kOmega] << " rad/s exceeds omega_max_rad_s; ";
+      if (x[kY] < -tol_y || x[kY] > p.l_m + tol_y) bad << "rod position " << x[kY] << " m outside the stroke; ";
+      const std::string b = bad.str();
       const std::string msg = "diverged: " + b.substr(0, b.size() - 2) + where(t_s);
       restore();
       return fail(AdvanceStatus::Diverged, msg);

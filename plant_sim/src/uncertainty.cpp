@@ -39,7 +39,7 @@ Uncertainty::Uncertainty(const ScenarioParams& s) {
   }
 }
 
-double Uncertainty::eval(const Chan& c, double t) const {
+double Uncertainty::eval(const Chan& c, double t, std::int64_t* k0_cache, double* knot_cache, bool* valid) const {
   if (!c.active) return 0.0;
   double s = c.bias;
   if (c.a_lf != 0.0) s += c.a_lf * std::sin(c.w_lf * t + c.ph_lf);
@@ -50,10 +50,17 @@ double Uncertainty::eval(const Chan& c, double t) const {
     const double fl = std::floor(u);
     const double tau = u - fl;
     const auto k0 = static_cast<std::int64_t>(fl);
-    double knot[4];
-    for (int j = 0; j < 4; ++j) {
-      const auto idx = static_cast<std::uint64_t>(k0 - 1 + j);
-      knot[j] = 2.0 * unit_double(splitmix64(c.key ^ splitmix64(idx + 0x5EEDull))) - 1.0;
+    double local[4];
+    double* knot = (knot_cache != nullptr) ? knot_cache : local;
+    if (knot_cache == nullptr || !*valid || *k0_cache != k0) {
+      for (int j = 0; j < 4; ++j) {
+        const auto idx = static_cast<std::uint64_t>(k0 - 1 + j);
+        knot[j] = 2.0 * unit_double(splitmix64(c.key ^ splitmix64(idx + 0x5EEDull))) - 1.0;
+      }
+      if (knot_cache != nullptr) {
+        *k0_cache = k0;
+        *valid = true;
+      }
     }
     const double t2 = tau * tau, t3 = t2 * tau;
     const double om = 1.0 - tau;
@@ -68,20 +75,38 @@ double Uncertainty::eval(const Chan& c, double t) const {
 
 double Uncertainty::channel(int ch, double t_s) const {
   if (ch < 0 || ch >= kNumChannels) return 0.0;
-  return eval(ch_[static_cast<std::size_t>(ch)], t_s);
+  return eval(ch_[static_cast<std::size_t>(ch)], t_s, nullptr, nullptr, nullptr);
 }
 
 Disturbances Uncertainty::at(double t) const {
   Disturbances d;
   if (all_zero_) return d;
-  d.dFf_n = eval(ch_[kDFf], t);
-  d.dF_n = eval(ch_[kDF], t);
-  d.dQc1_m3_s = eval(ch_[kDQc1], t);
-  d.dQc2_m3_s = eval(ch_[kDQc2], t);
-  d.ddq_m3_s = eval(ch_[kDdq], t);
-  d.dQ_m3_s = eval(ch_[kDQ], t);
-  d.dTb_n_m = eval(ch_[kDTb], t);
-  d.dkm_n_m_v = eval(ch_[kDkm], t);
+  d.dFf_n = eval(ch_[kDFf], t, nullptr, nullptr, nullptr);
+  d.dF_n = eval(ch_[kDF], t, nullptr, nullptr, nullptr);
+  d.dQc1_m3_s = eval(ch_[kDQc1], t, nullptr, nullptr, nullptr);
+  d.dQc2_m3_s = eval(ch_[kDQc2], t, nullptr, nullptr, nullptr);
+  d.ddq_m3_s = eval(ch_[kDdq], t, nullptr, nullptr, nullptr);
+  d.dQ_m3_s = eval(ch_[kDQ], t, nullptr, nullptr, nullptr);
+  d.dTb_n_m = eval(ch_[kDTb], t, nullptr, nullptr, nullptr);
+  d.dkm_n_m_v = eval(ch_[kDkm], t, nullptr, nullptr, nullptr);
+  return d;
+}
+
+Disturbances Uncertainty::at(double t, KnotCache& k) const {
+  Disturbances d;
+  if (all_zero_) return d;
+  auto e = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    return eval(ch_[u], t, &k.k0[u], k.knot[u].data(), &k.valid[u]);
+  };
+  d.dFf_n = e(kDFf);
+  d.dF_n = e(kDF);
+  d.dQc1_m3_s = e(kDQc1);
+  d.dQc2_m3_s = e(kDQc2);
+  d.ddq_m3_s = e(kDdq);
+  d.dQ_m3_s = e(kDQ);
+  d.dTb_n_m = e(kDTb);
+  d.dkm_n_m_v = e(kDkm);
   return d;
 }
 

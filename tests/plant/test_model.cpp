@@ -225,3 +225,31 @@ TEST(Uncertainty, SeedChangesTheSignalAndRandomPartIsSmooth) {
   auto d2 = [&](double h) { return a.channel(kDFf, t0 + h) - 2 * a.channel(kDFf, t0) + a.channel(kDFf, t0 - h); };
   EXPECT_NEAR(d2(h2) / d2(h1), 0.25, 0.05);
 }
+
+// The simulator evaluates the channels through a knot cache; it must give exactly the values of
+// the uncached evaluation, at times in any order (CVODE steps back and forth around a tick),
+// across knot intervals, and with one cache shared by alternating nearby and far times.
+TEST(Uncertainty, KnotCacheIsBitIdentical) {
+  for (const char* set : {"scenario1", "scenario2"}) {
+    const Uncertainty a(plant_test::scenario(set));
+    Uncertainty::KnotCache cache;
+    std::mt19937_64 g(11);
+    double t = 0.0;
+    for (int n = 0; n < 50000; ++n) {
+      const double r = static_cast<double>(g() >> 11) * 0x1.0p-53;
+      // mostly small forward/backward moves (sub-knot), sometimes jumps of many knots
+      t = (n % 97 == 0) ? 20.0 * r - 5.0 : t + 2e-3 * (r - 0.3);
+      const Disturbances c = a.at(t, cache);
+      const Disturbances u = a.at(t);
+      ASSERT_EQ(c.dFf_n, u.dFf_n) << set << " t=" << t;
+      ASSERT_EQ(c.dF_n, u.dF_n);
+      ASSERT_EQ(c.dQc1_m3_s, u.dQc1_m3_s);
+      ASSERT_EQ(c.dQc2_m3_s, u.dQc2_m3_s);
+      ASSERT_EQ(c.ddq_m3_s, u.ddq_m3_s);
+      ASSERT_EQ(c.dQ_m3_s, u.dQ_m3_s);
+      ASSERT_EQ(c.dTb_n_m, u.dTb_n_m);
+      ASSERT_EQ(c.dkm_n_m_v, u.dkm_n_m_v);
+      ASSERT_EQ(c.dFf_n, a.channel(kDFf, t));
+    }
+  }
+}

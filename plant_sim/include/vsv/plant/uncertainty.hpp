@@ -8,7 +8,11 @@
 // |bias| + a_lf + a_hf + a_n <= 1 (checked when loading), |s| <= bound by construction.
 // n is C2 (smooth for the integrator), costs O(1) per evaluation, and the same seed gives
 // bit-identical values on every platform with IEEE doubles (no library distributions).
-// Thread safety: const methods are safe from any thread.
+// Thread safety: const methods are safe from any thread; a KnotCache belongs to one caller.
+// Cost: the random part's knot values (two splitmix64 hashes each) only change every
+// 1/(2 bw) s; a caller evaluating many nearby times (the simulator's RHS) passes a KnotCache
+// so they are hashed once per knot interval instead of four per channel per call. Cached and
+// uncached evaluation run the same arithmetic and are bit-identical (tests/plant).
 #pragma once
 
 #include <array>
@@ -28,8 +32,16 @@ double unit_double(std::uint64_t h);
 class Uncertainty {
  public:
   explicit Uncertainty(const ScenarioParams& s);
+  /// The four knot values of each channel's current B-spline segment, by segment index.
+  struct KnotCache {
+    std::array<std::int64_t, kNumChannels> k0{};
+    std::array<std::array<double, 4>, kNumChannels> knot{};
+    std::array<bool, kNumChannels> valid{};
+  };
   /// All eight channels at time t.
   Disturbances at(double t_s) const;
+  /// Same values (bit-identical), reusing and updating the caller's knot cache.
+  Disturbances at(double t_s, KnotCache& cache) const;
   /// One channel at time t (in the channel's unit).
   double channel(int ch, double t_s) const;
   /// True if every channel is identically zero (nominal).
@@ -44,7 +56,7 @@ class Uncertainty {
     std::uint64_t key = 0;
     bool active = false;
   };
-  double eval(const Chan& c, double t_s) const;
+  double eval(const Chan& c, double t_s, std::int64_t* k0_cache, double* knot_cache, bool* valid) const;
   std::array<Chan, kNumChannels> ch_{};
   bool all_zero_ = true;
 };
