@@ -18,6 +18,12 @@ static int32_t check_top(const vsv_controller_q_config_t *cfg) {
   if (!(cfg->y_max > cfg->y_min) || cfg->y_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_YMAX);
   if (cfg->force_max <= 0 || cfg->force_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_FMAX);
   if (cfg->omega_max <= 0 || cfg->omega_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_WMAX);
+  if (cfg->omega_filter_l != 0 &&
+      (vsv_q_g16_k(cfg->omega_filter_l) <= 0 || !vsv_q_g16_ok(cfg->omega_filter_l) ||
+       !vsv_q_g16_ok(cfg->omega_filter_b) || !vsv_q_g16_ok(cfg->omega_filter_au) ||
+       !vsv_q_g16_ok(cfg->omega_filter_ax))) {
+    return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
+  }
   return VSV_OK;
 }
 
@@ -42,6 +48,7 @@ int32_t vsv_controller_q_init(const vsv_controller_q_config_t *cfg, vsv_controll
   if (rc != VSV_OK) return rc;
   st->ticks = 0u;
   st->u_prev = 0;
+  st->omega_f = INT32_MIN;
   st->magic = VSV_CTRL_Q_MAGIC;
   return VSV_OK;
 }
@@ -67,11 +74,31 @@ static inline void copy_ref(vsv_ref_q_sample_t *dst, const vsv_ref_q_sample_t *s
   dst->yd_dddot = src->yd_dddot;
 }
 
+/* The motor-speed prefilter (vsv_controller_q.h step 1a), for an accepted tick with the filter
+ * on. INT32_MIN in omega_f means "not started"; a result that saturated to INT32_MIN is kept
+ * one LSB above it (unreachable with |omega| <= omega_max, a guard only). */
+static inline int32_t omega_prefilter_q(const vsv_controller_q_config_t *cfg,
+                                        vsv_controller_q_state_t *st, int32_t w, int32_t x2) {
+  int32_t wf = st->omega_f;
+  if (wf != INT32_MIN) {
+    int32_t p = vsv_q_sub(wf, vsv_q_g16_apply(cfg->omega_filter_b, wf));
+    p = vsv_q_add(p, vsv_q_g16_apply(cfg->omega_filter_au, st->u_prev));
+    p = vsv_q_sub(p, vsv_q_g16_apply(cfg->omega_filter_ax, x2));
+    wf = vsv_q_add(p, vsv_q_g16_apply(cfg->omega_filter_l, vsv_q_sub(w, p)));
+    if (wf == INT32_MIN) wf = INT32_MIN + 1;
+  } else {
+    wf = w;
+  }
+  st->omega_f = wf;
+  return wf;
+}
+
 int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
                               const vsv_meas_q_t *meas, vsv_controller_q_out_t *out) {
   vsv_law_in_q_t in;
   int32_t vhat = 0;
   int32_t u = 0;
+  int32_t omega;
   uint32_t status = 0u;
   int32_t rc;
   if (out != NULL) {
@@ -99,8 +126,11 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
     vsv_rc_q_notify_output(&st->rc, 0);
     return VSV_OK;
   }
+  /* 1a. motor-speed prefilter: one branch when off */
+  omega = meas->omega;
+  if (cfg->omega_filter_l != 0) omega = omega_prefilter_q(cfg, st, omega, meas->force);
   /* 2. velocity estimate */
-  rc = vsv_vel_est_q_step(&cfg->est, &st->est, meas->y, meas->omega, &vhat);
+  rc = vsv_vel_est_q_step(&cfg->est, &st->est, meas->y, omega, &vhat);
   if (rc != VSV_OK) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev = 0;
@@ -112,7 +142,7 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   in.y = meas->y;
   in.ydot = vhat;
   in.force = meas->force;
-  in.omega = meas->omega;
+  in.omega = omega;
   if (cfg->law == (uint32_t)VSV_LAW_RC) {
     rc = vsv_rc_q_step(&cfg->rc, &st->rc, &in, &u);
   } else if (cfg->law == (uint32_t)VSV_LAW_SMC) {

@@ -238,6 +238,45 @@ int32_t vsv_smc_q_config_from_float(const vsv_smc_config_t *f, vsv_smc_q_config_
   return VSV_OK;
 }
 
+/* The motor-speed prefilter (vsv_controller_q.h step 1a): L = 1 -> all gains 0 (off); L in
+ * (0, 1) -> L, T Bm/Ja, T km/Ja, T c kq/(S Ja) from the rc design model (checked as the float
+ * init checks it, named as rc.*) as packed 16-bit gains; anything else, or a gain outside the
+ * 16-bit fast path, is the error of field omega_filter_gain. */
+static int32_t omega_filter_q_config_from_float(const vsv_controller_config_t *f,
+                                                vsv_controller_q_config_t *q) {
+  const vsv_rc_config_t *m = &f->rc;
+  const float L = f->omega_filter_gain;
+  float ja_inv_t, s_bar;
+  q->omega_filter_l = 0;
+  q->omega_filter_b = 0;
+  q->omega_filter_au = 0;
+  q->omega_filter_ax = 0;
+  if (!(L > 0.0f && L <= 1.0f)) return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
+  if (L == 1.0f) return VSV_OK;
+  if (!pos(m->S1_m2)) return CFG_ERR(VSV_RC_F_S1);
+  if (!pos(m->S2_m2)) return CFG_ERR(VSV_RC_F_S2);
+  if (!pos(m->kq_m3_rad)) return CFG_ERR(VSV_RC_F_KQ);
+  if (!pos(m->km_nm_v)) return CFG_ERR(VSV_RC_F_KM);
+  if (!pos(m->Ja_kgm2)) return CFG_ERR(VSV_RC_F_JA);
+  if (!(isfinite(m->Bm_nms_rad) && m->Bm_nms_rad >= 0.0f)) return CFG_ERR(VSV_RC_F_BM);
+  if (!(isfinite(m->pump_torque_coupling) && m->pump_torque_coupling >= 0.0f &&
+        m->pump_torque_coupling <= 1.0f)) {
+    return CFG_ERR(VSV_RC_F_COUPLING);
+  }
+  ja_inv_t = f->tick_s / m->Ja_kgm2;
+  s_bar = 0.5f * (m->S1_m2 + m->S2_m2);
+  TRY_GAIN16(L, VSV_QF_OMEGA_RAD_S, VSV_QF_OMEGA_RAD_S, &q->omega_filter_l,
+             VSV_CTRL_F_OMEGA_FILTER);
+  TRY_GAIN16(ja_inv_t * m->Bm_nms_rad, VSV_QF_OMEGA_RAD_S, VSV_QF_OMEGA_RAD_S,
+             &q->omega_filter_b, VSV_CTRL_F_OMEGA_FILTER);
+  TRY_GAIN16(ja_inv_t * m->km_nm_v, VSV_QF_VOLT_V, VSV_QF_OMEGA_RAD_S, &q->omega_filter_au,
+             VSV_CTRL_F_OMEGA_FILTER);
+  TRY_GAIN16(ja_inv_t * m->pump_torque_coupling * m->kq_m3_rad / s_bar, VSV_QF_FORCE_N,
+             VSV_QF_OMEGA_RAD_S, &q->omega_filter_ax, VSV_CTRL_F_OMEGA_FILTER);
+  if (q->omega_filter_l == 0) return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER); /* cannot happen */
+  return VSV_OK;
+}
+
 int32_t vsv_controller_q_config_from_float(const vsv_controller_config_t *f,
                                            vsv_controller_q_config_t *q) {
   int32_t rc;
@@ -249,9 +288,8 @@ int32_t vsv_controller_q_config_from_float(const vsv_controller_config_t *f,
       (f->law == VSV_LAW_RC && f->rc.tick_s != f->tick_s)) {
     return CFG_ERR(VSV_CTRL_F_TICK_MISMATCH);
   }
-  /* The fixed-point controller has no motor-speed prefilter (docs/control-law.md §12): only
-   * L = 1 (off) converts; anything else (also NaN) is a config error naming the field. */
-  if (!(f->omega_filter_gain == 1.0f)) return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
+  rc = omega_filter_q_config_from_float(f, q);
+  if (rc != VSV_OK) return rc;
   q->law = (uint32_t)f->law;
   if (!pos(f->u_max_v)) return CFG_ERR(VSV_CTRL_F_UMAX);
   TRY_SIG(f->u_max_v, VSV_QF_VOLT_V, &q->u_max, VSV_CTRL_F_UMAX);

@@ -339,7 +339,7 @@ static const field_name_t k_fields[] = {
     {VSV_CTRL_F_YMIN, "y_min_m"}, {VSV_CTRL_F_YMAX, "y_max_m"},
     {VSV_CTRL_F_FMAX, "force_max_n"}, {VSV_CTRL_F_WMAX, "omega_max_rad_s"},
     {VSV_CTRL_F_TICK_MISMATCH, "tick_s (ref/est/rc tick_s differ from tick_s)"},
-    {VSV_CTRL_F_OMEGA_FILTER, "omega_filter_gain (must be in (0, 1]; the fixed-point controller: 1 only)"},
+    {VSV_CTRL_F_OMEGA_FILTER, "omega_filter_gain (must be in (0, 1])"},
     {VSV_REF_F_TICK, "ref.tick_s"}, {VSV_REF_F_RISE, "ref.rise_time_s"},
     {VSV_REF_F_VMAX, "ref.v_max_m_s"}, {VSV_REF_F_AMAX, "ref.a_max_m_s2"},
     {VSV_REF_F_YMIN, "ref.y_min_m"}, {VSV_REF_F_YMAX, "ref.y_max_m"},

@@ -314,19 +314,32 @@ TEST(OmegaFilter, BadGainIsAConfigErrorNamingTheField) {
   EXPECT_EQ(bits(cfg_of("rc", "quiet").omega_filter_gain), bits(0.3f));
 }
 
-// The fixed-point controller has no prefilter: its converter takes only L = 1.
-TEST(OmegaFilter, FixedPointConverterRejectsAnyGainButOne) {
+// The fixed-point converter: L = 1 -> the filter off (all gains 0), L in (0, 1) converts, a bad L
+// is the error of field omega_filter_gain (as the float init).
+TEST(OmegaFilter, FixedPointConverterTakesTheGainOrNamesTheField) {
   for (const char* law : {"rc", "smc", "hti"}) {
     vsv_controller_config_t c = cfg_of(law);
     vsv_controller_q_config_t q{};
-    EXPECT_EQ(vsv_controller_q_config_from_float(&c, &q), VSV_OK) << law;
-    for (float L : {0.3f, std::nextafter(1.0f, 0.0f), std::numeric_limits<float>::quiet_NaN()}) {
+    ASSERT_EQ(vsv_controller_q_config_from_float(&c, &q), VSV_OK) << law;
+    EXPECT_EQ(q.omega_filter_l, 0);
+    EXPECT_EQ(q.omega_filter_b, 0);
+    EXPECT_EQ(q.omega_filter_au, 0);
+    EXPECT_EQ(q.omega_filter_ax, 0);
+    c.omega_filter_gain = 0.3f;
+    ASSERT_EQ(vsv_controller_q_config_from_float(&c, &q), VSV_OK) << law;
+    EXPECT_NE(q.omega_filter_l, 0);
+    for (float L : {0.0f, -0.3f, std::nextafter(1.0f, 2.0f),
+                    std::numeric_limits<float>::quiet_NaN()}) {
       c.omega_filter_gain = L;
       const int32_t rc = vsv_controller_q_config_from_float(&c, &q);
       EXPECT_EQ(rc, VSV_E_CONFIG_BASE - VSV_CTRL_F_OMEGA_FILTER) << law << " L " << L;
       EXPECT_NE(std::string(vsv_controller_config_field_name(rc)).find("omega_filter_gain"),
                 std::string::npos);
     }
+    c.omega_filter_gain = 0.3f;
+    c.rc.Ja_kgm2 = -1.0f;
+    EXPECT_EQ(std::string(vsv_controller_config_field_name(vsv_controller_q_config_from_float(&c, &q))),
+              "rc.Ja_kgm2") << law;
   }
 }
 

@@ -53,3 +53,11 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_q.cpp" AND TARGET vsv_co
                 LIBS vsv_law_q_convert vsv_controller_config vsv_sil vsv_plant)
   vsv_host_flags(vsv_fixed_closed_loop)
 endif()
+
+# --- the motor-speed prefilter, fixed vs float block (docs/control-law.md §12).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_omega_filter_q.cpp" AND TARGET vsv_controller_config
+   AND TARGET vsv_law_q_convert)
+  vsv_add_gtest(vsv_fixed_omega_filter LABEL firmware SOURCES test_omega_filter_q.cpp
+                LIBS vsv_law_q_convert vsv_law_q vsv_law vsv_controller_config)
+  vsv_host_flags(vsv_fixed_omega_filter)
+endif()

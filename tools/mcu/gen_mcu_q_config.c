@@ -70,7 +70,10 @@ static const field_t k_hti[] = {FG(vsv_hti_q_config_t, m_y), FG(vsv_hti_q_config
 static const field_t k_top[] = {
     FU(vsv_controller_q_config_t, law),       FI(vsv_controller_q_config_t, u_max),
     FI(vsv_controller_q_config_t, y_min),     FI(vsv_controller_q_config_t, y_max),
-    FI(vsv_controller_q_config_t, force_max), FI(vsv_controller_q_config_t, omega_max)};
+    FI(vsv_controller_q_config_t, force_max), FI(vsv_controller_q_config_t, omega_max),
+    FI(vsv_controller_q_config_t, omega_filter_l), FI(vsv_controller_q_config_t, omega_filter_b),
+    FI(vsv_controller_q_config_t, omega_filter_au),
+    FI(vsv_controller_q_config_t, omega_filter_ax)};
 
 typedef struct {
   const char *name;

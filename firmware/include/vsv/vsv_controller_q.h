@@ -19,6 +19,14 @@
  *     (vsv_meas_q_from_float) maps a non-finite float measurement to INT32_MIN, which every
  *     valid config rejects as out of range (init requires y_min > INT32_MIN, force_max and
  *     omega_max < INT32_MAX), so a NaN sensor value is a range fault here, not MEAS_NAN;
+ *  1a. motor-speed prefilter, only when omega_filter_l != 0 (float L < 1; one branch when
+ *     off), the twin of vsv_controller.h step 1a: with w_f = omega_f (Q12.19),
+ *       w_pred = w_f - b w_f + au u_prev - ax force          (u_prev Q14.17, force Q19.12)
+ *       w_f    = w_pred + L (omega - w_pred)                  (first accepted tick: omega)
+ *     b, au, ax, L packed 16-bit gains (vsv_q_g16_apply: round half up, error <= 0.5 LSB of
+ *     Q12.19 each, gain mantissa relative error <= 2^-16); every add/sub SATURATES (vsv_q_add/
+ *     vsv_q_sub, INT32 range; |omega| <= omega_max keeps it far from the ends). The estimator
+ *     and the law then see w_f. A rejected tick holds omega_f; u_prev is 0 after a fault;
  *  2. the velocity estimator (vsv_vel_est_q.h); a saturated estimate ->
  *     VSV_STATUS_FAULT_INTERNAL and 0 V (the float twin's non-finite check);
  *  3.-4. the law (vsv_rc_q.h, vsv_smc_q.h, vsv_hti_q.h), Q14.17 V; a law that saturated its
@@ -63,6 +71,11 @@ typedef struct {
   int32_t y_max;             /**< Q0.31 m, > y_min, < INT32_MAX */
   int32_t force_max;         /**< Q19.12 N, 0 < force_max < INT32_MAX */
   int32_t omega_max;         /**< Q12.19 rad/s, 0 < omega_max < INT32_MAX */
+  /* motor-speed prefilter (step 1a): packed 16-bit gains (vsv_q_g16_t), all 0 = off (L = 1) */
+  vsv_q_g16_t omega_filter_l;  /**< correction gain L in (0, 1), Q12.19 -> Q12.19 */
+  vsv_q_g16_t omega_filter_b;  /**< T Bm / Ja [1], Q12.19 rad/s -> Q12.19 rad/s */
+  vsv_q_g16_t omega_filter_au; /**< T km / Ja [rad/s per V], Q14.17 V -> Q12.19 rad/s */
+  vsv_q_g16_t omega_filter_ax; /**< T c kq / (S Ja) [rad/s per N], Q19.12 N -> Q12.19 rad/s */
   vsv_ref_q_config_t ref;
   vsv_vel_est_q_config_t est;
   vsv_rc_q_config_t rc;
@@ -76,6 +89,8 @@ typedef struct {
   vsv_rc_q_state_t rc;
   uint32_t ticks;
   int32_t u_prev;            /**< previous output, Q14.17 V */
+  int32_t omega_f;           /**< prefiltered omega of the last accepted tick, Q12.19 rad/s;
+                                  INT32_MIN until the first one (and while the filter is off) */
   uint32_t magic;
 } vsv_controller_q_state_t;
 

@@ -1,0 +1,149 @@
+// The fixed-point motor-speed prefilter (vsv_controller_q.h step 1a) against the float block
+// (vsv_controller.h step 1a, docs/control-law.md §12), its off state and its fault-tick rule
+// (label firmware).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "controller_internal.h"
+#include "vsv/config/controller_config.hpp"
+#include "vsv/vsv_controller.h"
+#include "vsv/vsv_controller_q.h"
+#include "vsv/vsv_q_convert.h"
+#include "vsv/vsv_q_scaling.h"
+
+namespace {
+
+double qf(int32_t raw, int frac) { return std::ldexp(static_cast<double>(raw), -frac); }
+
+vsv_controller_config_t float_cfg(const char* law, float L) {
+  vsv_controller_config_t c =
+      vsv::config::build_controller_config(law, 1e-3, "identified", "default", VSV_PARAMS_DIR);
+  c.omega_filter_gain = L;
+  return c;
+}
+
+int32_t q_of(float v, int frac) {
+  int32_t r = 0;
+  EXPECT_EQ(vsv_q_from_float(v, frac, &r), VSV_OK) << v;
+  return r;
+}
+
+// Per tick, Q and float see the same voltage (a Q14.17 value), force (Q19.12) and speed
+// (Q12.19) — all exactly representable in both — and the filtered speeds are compared
+// against a propagated error bound: e_k <= (1 - L)(1 + b) e_{k-1} + d_k, d_k = the Q roundings
+// (4 x 0.5 LSB), the 16-bit gain mantissas (relative 2^-16 of each term) and float's own
+// rounding (its ~10 operations: 16 half-ulps of the sum of the magnitudes).
+TEST(OmegaFilterQ, FollowsTheFloatBlockWithinItsRoundingBound) {
+  for (float L : {0.3f, 0.1f, 0.7f}) {
+    const vsv_controller_config_t f = float_cfg("hti", L);
+    vsv_controller_q_config_t q{};
+    ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+    vsv_controller_state_t fs{};
+    ASSERT_EQ(vsv_controller_init(&f, &fs, 0.15f), VSV_OK);
+    vsv_controller_q_state_t qs{};
+    ASSERT_EQ(vsv_controller_q_init(&q, &qs, q_of(0.15f, VSV_QF_Y_M)), VSV_OK);
+    const vsv_rc_config_t& m = f.rc;
+    const double b = f.tick_s * m.Bm_nms_rad / m.Ja_kgm2;
+    const double au = f.tick_s * m.km_nm_v / m.Ja_kgm2;
+    const double ax = f.tick_s * m.pump_torque_coupling * m.kq_m3_rad /
+                      (0.5 * (m.S1_m2 + m.S2_m2)) / m.Ja_kgm2;
+    const double lsb = std::ldexp(1.0, -VSV_QF_OMEGA_RAD_S), g16 = std::ldexp(1.0, -16);
+    std::mt19937 g(99u);
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    std::uniform_real_distribution<float> uu(-30.0f, 30.0f);
+    double w_true = 0.0, bound = 0.0, worst = 0.0, worst_ratio = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+      w_true = 300.0 * std::sin(1e-3 * k);  // up to 300 rad/s, both signs
+      const int32_t wq = q_of(static_cast<float>(w_true) + 0.03f * n(g), VSV_QF_OMEGA_RAD_S);
+      const int32_t xq = q_of(1400.0f + 300.0f * n(g), VSV_QF_FORCE_N);
+      const int32_t uq = q_of(uu(g), VSV_QF_VOLT_V);
+      const float w = static_cast<float>(qf(wq, VSV_QF_OMEGA_RAD_S));
+      const float x2 = static_cast<float>(qf(xq, VSV_QF_FORCE_N));
+      const float u = static_cast<float>(qf(uq, VSV_QF_VOLT_V));
+      // the voltage applied over the last tick (the controller would write its own)
+      fs.u_prev_v = (k == 0) ? 0.0f : u;
+      qs.u_prev = (k == 0) ? 0 : uq;
+      const double wf_prev = fs.omega_f_rad_s;
+      const float wf = vsv_controller_omega_prefilter(&f, &fs, w, x2);
+      vsv_meas_q_t mq{q_of(0.15f, VSV_QF_Y_M), xq, wq};
+      vsv_controller_q_out_t o{};
+      ASSERT_EQ(vsv_controller_q_step(&q, &qs, &mq, &o), VSV_OK);
+      ASSERT_EQ(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
+      const double wfq = qf(qs.omega_f, VSV_QF_OMEGA_RAD_S);
+      if (k > 0) {
+        const double mag = std::fabs(wf_prev) + std::fabs(w) + std::fabs(au * u) + std::fabs(ax * x2);
+        const double d = 4.0 * 0.5 * lsb +
+                         g16 * (std::fabs(b * wf_prev) + std::fabs(au * u) + std::fabs(ax * x2) +
+                                L * std::fabs(w - wf)) +
+                         16.0 * std::ldexp(mag, -24);
+        bound = (1.0 - L) * (1.0 + b) * bound + d;
+      }
+      const double e = std::fabs(wfq - wf);
+      worst = std::fmax(worst, e);
+      worst_ratio = std::fmax(worst_ratio, e / (bound + 1e-30));
+      ASSERT_LE(e, bound + 1e-12) << "L " << L << " tick " << k;
+    }
+    EXPECT_LT(worst, 1e-3) << "L " << L;  // float's ulp at 300 rad/s is 3e-5
+    std::printf("L %.1f: |w_f(Q) - w_f(float)| max %.3g rad/s (%.0f%% of the bound)\n",
+                static_cast<double>(L), worst, 100.0 * worst_ratio);
+  }
+}
+
+TEST(OmegaFilterQ, OffLeavesTheStateAloneOnLetsEveryBlockSeeIt) {
+  for (const char* law : {"rc", "smc", "hti"}) {
+    const vsv_controller_config_t f1 = float_cfg(law, 1.0f), f3 = float_cfg(law, 0.3f);
+    vsv_controller_q_config_t q1{}, q3{};
+    ASSERT_EQ(vsv_controller_q_config_from_float(&f1, &q1), VSV_OK);
+    ASSERT_EQ(vsv_controller_q_config_from_float(&f3, &q3), VSV_OK);
+    vsv_controller_q_state_t s1{}, s3{};
+    const int32_t y0 = q_of(0.15f, VSV_QF_Y_M);
+    ASSERT_EQ(vsv_controller_q_init(&q1, &s1, y0), VSV_OK);
+    ASSERT_EQ(vsv_controller_q_init(&q3, &s3, y0), VSV_OK);
+    std::mt19937 g(5u);
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    int differ = 0;
+    for (int k = 0; k < 300; ++k) {
+      vsv_meas_q_t m{q_of(0.15f + 5e-6f * n(g), VSV_QF_Y_M), q_of(1400.0f + 30.0f * n(g), VSV_QF_FORCE_N),
+                     q_of(0.03f * n(g), VSV_QF_OMEGA_RAD_S)};
+      vsv_controller_q_out_t o1{}, o3{};
+      ASSERT_EQ(vsv_controller_q_step(&q1, &s1, &m, &o1), VSV_OK);
+      ASSERT_EQ(vsv_controller_q_step(&q3, &s3, &m, &o3), VSV_OK);
+      differ += (o1.ydot_est != o3.ydot_est) ? 1 : 0;
+      ASSERT_EQ(s1.omega_f, INT32_MIN) << law;  // off: never touched
+      if (k == 0) {
+        EXPECT_EQ(s3.omega_f, m.omega) << law;  // first accepted tick: w_f = w_meas
+        EXPECT_EQ(o1.u, o3.u) << law;
+      }
+    }
+    EXPECT_GT(differ, 290) << law;
+  }
+}
+
+TEST(OmegaFilterQ, FaultTickHoldsTheFilter) {
+  const vsv_controller_config_t f = float_cfg("rc", 0.3f);
+  vsv_controller_q_config_t q{};
+  ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+  vsv_controller_q_state_t s{};
+  const int32_t y0 = q_of(0.15f, VSV_QF_Y_M);
+  ASSERT_EQ(vsv_controller_q_init(&q, &s, y0), VSV_OK);
+  vsv_meas_q_t bad{INT32_MIN, 0, 0};  // a NaN sensor value as the converter maps it
+  vsv_controller_q_out_t o{};
+  ASSERT_EQ(vsv_controller_q_step(&q, &s, &bad, &o), VSV_OK);
+  EXPECT_EQ(s.omega_f, INT32_MIN);  // a rejected first tick does not start the filter
+  vsv_meas_q_t m{y0, q_of(1400.0f, VSV_QF_FORCE_N), q_of(12.0f, VSV_QF_OMEGA_RAD_S)};
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(vsv_controller_q_step(&q, &s, &m, &o), VSV_OK);
+  const int32_t held = s.omega_f;
+  bad = m;
+  bad.omega = q.omega_max + 1;
+  ASSERT_EQ(vsv_controller_q_step(&q, &s, &bad, &o), VSV_OK);
+  EXPECT_NE(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
+  EXPECT_EQ(s.omega_f, held);
+  EXPECT_EQ(s.u_prev, 0);
+}
+
+}  // namespace
