@@ -24,8 +24,8 @@
 //
 // Thread safety: one Simulator per thread; instances are independent. Not copyable (owns CVODE
 // memory), movable.
-// Cost (vsv_plant_bench, 1 kHz ticks): 1-2 CVODE steps and 1.4-4.2 µs CPU per tick for the
-// nominal and scenario1 sets, ~6.5 steps and 10-12 µs in scenario2 (docs/plant.md §7).
+// Cost (vsv_plant_bench, 1 kHz ticks): 1-2 CVODE steps and 1.2-3.5 µs CPU per tick for the
+// nominal and scenario1 sets, ~6.5 steps and ~9.7 µs in scenario2 (docs/plant.md §7).
 #pragma once
 
 #include <cstdint>
