@@ -77,7 +77,13 @@ static inline void copy_ref(vsv_ref_q_sample_t *dst, const vsv_ref_q_sample_t *s
 /* The motor-speed prefilter (vsv_controller_q.h step 1a), for an accepted tick with the filter
  * on. INT32_MIN in omega_f means "not started"; a result that saturated to INT32_MIN is kept
  * one LSB above it (unreachable with |omega| <= omega_max, a guard only). */
-static inline int32_t omega_prefilter_q(const vsv_controller_q_config_t *cfg,
+#if defined(__GNUC__)
+#define VSV_CTRL_Q_NOINLINE __attribute__((noinline))
+#else
+#define VSV_CTRL_Q_NOINLINE
+#endif
+/* Out of line: inlined, its registers cost the L = 1 path ~17 instructions on the M0+. */
+static VSV_CTRL_Q_NOINLINE int32_t omega_prefilter_q(const vsv_controller_q_config_t *cfg,
                                         vsv_controller_q_state_t *st, int32_t w, int32_t x2) {
   int32_t wf = st->omega_f;
   if (wf != INT32_MIN) {
@@ -98,7 +104,6 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   vsv_law_in_q_t in;
   int32_t vhat = 0;
   int32_t u = 0;
-  int32_t omega;
   uint32_t status = 0u;
   int32_t rc;
   if (out != NULL) {
@@ -127,10 +132,10 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
     return VSV_OK;
   }
   /* 1a. motor-speed prefilter: one branch when off */
-  omega = meas->omega;
-  if (cfg->omega_filter_l != 0) omega = omega_prefilter_q(cfg, st, omega, meas->force);
+  in.omega = meas->omega;
+  if (cfg->omega_filter_l != 0) in.omega = omega_prefilter_q(cfg, st, in.omega, meas->force);
   /* 2. velocity estimate */
-  rc = vsv_vel_est_q_step(&cfg->est, &st->est, meas->y, omega, &vhat);
+  rc = vsv_vel_est_q_step(&cfg->est, &st->est, meas->y, in.omega, &vhat);
   if (rc != VSV_OK) {
     out_safe(out, VSV_STATUS_FAULT_INTERNAL);
     st->u_prev = 0;
@@ -142,7 +147,6 @@ int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controll
   in.y = meas->y;
   in.ydot = vhat;
   in.force = meas->force;
-  in.omega = omega;
   if (cfg->law == (uint32_t)VSV_LAW_RC) {
     rc = vsv_rc_q_step(&cfg->rc, &st->rc, &in, &u);
   } else if (cfg->law == (uint32_t)VSV_LAW_SMC) {

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "vsv/vsv_common.h"
 
@@ -35,6 +36,13 @@ static inline int vsv_in_range(float x, float lo, float hi) {
 static inline int vsv_finite3(float a, float b, float c) {
   return ((a - a) + (b - b) + (c - c)) == 0.0f ? 1 : 0;
 }
+/** The IEEE-754 bit pattern of x (memcpy: defined behaviour, a plain load after -O1). */
+static inline uint32_t vsv_float_bits(float x) {
+  uint32_t b;
+  memcpy(&b, &x, sizeof b);
+  return b;
+}
+#define VSV_FLOAT_BITS_ONE 0x3F800000u /* 1.0f */
 static inline float vsv_clampf(float x, float lo, float hi) {
   return (x < lo) ? lo : ((x > hi) ? hi : x);
 }

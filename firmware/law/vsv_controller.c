@@ -228,8 +228,10 @@ VSV_CTRL_INLINE int32_t step_body(const vsv_controller_config_t *cfg, vsv_contro
     out->ydot_used_m_s = 0.0f;
     return fault_tick(st, out, status);
   }
-  /* 1a. motor-speed prefilter: skipped (one branch) at L = 1 */
-  if (VSV_UNLIKELY(cfg->omega_filter_gain != 1.0f)) {
+  /* 1a. motor-speed prefilter: skipped at L = 1 by one integer compare of the bit pattern
+   * (init admits only (0, 1], so "not the bits of 1.0f" is exactly L < 1; 3 instructions on
+   * the M4F against 5 for a float compare) */
+  if (VSV_UNLIKELY(vsv_float_bits(cfg->omega_filter_gain) != VSV_FLOAT_BITS_ONE)) {
     in.omega_rad_s = vsv_controller_omega_prefilter(cfg, st, in.omega_rad_s, in.force_n);
   }
   /* 2. velocity estimate */
