@@ -61,3 +61,11 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_omega_filter_q.cpp" AND TARGET vsv_c
                 LIBS vsv_law_q_convert vsv_law_q vsv_law vsv_controller_config)
   vsv_host_flags(vsv_fixed_omega_filter)
 endif()
+
+# --- closed loop with the prefilter on (quiet.yaml): fixed vs float, as vsv_fixed_closed_loop.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_quiet_q.cpp" AND TARGET vsv_controller_config
+   AND TARGET vsv_law_q_convert)
+  vsv_add_gtest(vsv_fixed_closed_loop_quiet LABEL firmware SOURCES test_closed_loop_quiet_q.cpp
+                LIBS vsv_law_q_convert vsv_controller_config vsv_sil vsv_plant)
+  vsv_host_flags(vsv_fixed_closed_loop_quiet)
+endif()
