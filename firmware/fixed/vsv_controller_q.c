@@ -8,6 +8,12 @@
 #define VSV_CTRL_Q_MAGIC 0x43545151u /* "CTQQ" */
 #define CFG_ERR(f) ((int32_t)VSV_E_CONFIG_BASE - (int32_t)(f))
 
+/* A valid packed gain whose value k / 2^(e + 16) is < 1 (k <= 32767 < 2^16: always for e >= 0). */
+static int g16_below_one(vsv_q_g16_t w) {
+  const int32_t e = vsv_q_g16_e(w);
+  return (vsv_q_g16_ok(w) && (e >= 0 || vsv_q_g16_k(w) < ((int32_t)1 << (e + 16)))) ? 1 : 0;
+}
+
 static int32_t check_top(const vsv_controller_q_config_t *cfg) {
   if (cfg->law != (uint32_t)VSV_LAW_RC && cfg->law != (uint32_t)VSV_LAW_SMC &&
       cfg->law != (uint32_t)VSV_LAW_HTI) {
@@ -18,10 +24,14 @@ static int32_t check_top(const vsv_controller_q_config_t *cfg) {
   if (!(cfg->y_max > cfg->y_min) || cfg->y_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_YMAX);
   if (cfg->force_max <= 0 || cfg->force_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_FMAX);
   if (cfg->omega_max <= 0 || cfg->omega_max == INT32_MAX) return CFG_ERR(VSV_CTRL_F_WMAX);
+  /* prefilter (all zero = off): every gain a valid packing, L in (0, 1), T Bm/Ja in [0, 1)
+   * (the prediction's own pole inside the unit circle), T km/Ja and T c kq/(S Ja) >= 0: a table
+   * that did not come from the converter cannot make the filter diverge */
   if (cfg->omega_filter_l != 0 &&
-      (vsv_q_g16_k(cfg->omega_filter_l) <= 0 || !vsv_q_g16_ok(cfg->omega_filter_l) ||
-       !vsv_q_g16_ok(cfg->omega_filter_b) || !vsv_q_g16_ok(cfg->omega_filter_au) ||
-       !vsv_q_g16_ok(cfg->omega_filter_ax))) {
+      (vsv_q_g16_k(cfg->omega_filter_l) <= 0 || !g16_below_one(cfg->omega_filter_l) ||
+       vsv_q_g16_k(cfg->omega_filter_b) < 0 || !g16_below_one(cfg->omega_filter_b) ||
+       vsv_q_g16_k(cfg->omega_filter_au) < 0 || !vsv_q_g16_ok(cfg->omega_filter_au) ||
+       vsv_q_g16_k(cfg->omega_filter_ax) < 0 || !vsv_q_g16_ok(cfg->omega_filter_ax))) {
     return CFG_ERR(VSV_CTRL_F_OMEGA_FILTER);
   }
   return VSV_OK;

@@ -49,6 +49,8 @@ static int32_t check_top(const vsv_controller_config_t *cfg) {
     if (!vsv_positive(m->km_nm_v)) return VSV_CFG_ERR(VSV_RC_F_KM);
     if (!vsv_positive(m->Ja_kgm2)) return VSV_CFG_ERR(VSV_RC_F_JA);
     if (!vsv_nonneg(m->Bm_nms_rad)) return VSV_CFG_ERR(VSV_RC_F_BM);
+    /* the prediction's own pole 1 - T Bm/Ja must stay inside the unit circle */
+    if (!(cfg->tick_s * m->Bm_nms_rad < m->Ja_kgm2)) return VSV_CFG_ERR(VSV_RC_F_BM);
     if (!vsv_in_range(m->pump_torque_coupling, 0.0f, 1.0f)) {
       return VSV_CFG_ERR(VSV_RC_F_COUPLING);
     }

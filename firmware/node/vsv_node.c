@@ -423,10 +423,20 @@ static const char *ctl_field_name(int32_t code) {
     case VSV_E_CONFIG_BASE - VSV_CTRL_F_YMAX: return "ctrl.y_max";
     case VSV_E_CONFIG_BASE - VSV_CTRL_F_FMAX: return "ctrl.force_max";
     case VSV_E_CONFIG_BASE - VSV_CTRL_F_WMAX: return "ctrl.omega_max";
-    default:
-      return (code <= VSV_E_CONFIG_BASE - 1 && code > VSV_E_CONFIG_BASE - 200)
-                 ? "ctrl (a fixed-point module's field)" : "";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_TICK: return "ctrl.tick";
+    case VSV_E_CONFIG_BASE - VSV_CTRL_F_OMEGA_FILTER:
+      return "ctrl.omega_filter_* (prefilter gains: L in (0, 1), T Bm/Ja < 1)";
+    default: break;
   }
+  /* the modules' fields, by the number ranges of vsv_ref.h, vsv_vel_est.h, vsv_hti.h,
+   * vsv_smc.h, vsv_rc.h (the Q modules keep the float numbering; their field structs differ, so
+   * the module is named, not the float field) */
+  if (code <= VSV_E_CONFIG_BASE - 10 && code > VSV_E_CONFIG_BASE - 20) return "ctrl.ref (a field of the fixed-point reference, VSV_REF_F_*)";
+  if (code <= VSV_E_CONFIG_BASE - 20 && code > VSV_E_CONFIG_BASE - 40) return "ctrl.est (a field of the fixed-point estimator, VSV_VEL_F_*)";
+  if (code <= VSV_E_CONFIG_BASE - 40 && code > VSV_E_CONFIG_BASE - 50) return "ctrl.hti (a field of the fixed-point HTI, VSV_HTI_F_*)";
+  if (code <= VSV_E_CONFIG_BASE - 50 && code > VSV_E_CONFIG_BASE - 60) return "ctrl.smc (a field of the fixed-point SMC, VSV_SMC_F_*)";
+  if (code <= VSV_E_CONFIG_BASE - 60 && code > VSV_E_CONFIG_BASE - 200) return "ctrl.rc (a field of the fixed-point RC, VSV_RC_F_*)";
+  return "";
 }
 #else
 static const char *ctl_field_name(int32_t code) { return vsv_controller_config_field_name(code); }
@@ -438,7 +448,11 @@ const char *vsv_node_config_field_name(int32_t code) {
     case VSV_E_CONFIG_BASE - VSV_NODE_F_FADEC_TIMEOUT: return "fadec_timeout_ticks";
     case VSV_E_CONFIG_BASE - VSV_NODE_F_STATUS_PERIOD: return "status_period_ticks";
     case VSV_E_CONFIG_BASE - VSV_NODE_F_MAX_DELTA: return "max_delta_counter";
+#if VSV_NODE_FIXED
+    case VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME: return "ctrl.u_max (above the VSV_CMD range)";
+#else
     case VSV_E_CONFIG_BASE - VSV_NODE_F_UMAX_FRAME: return "ctrl.u_max_v (above the VSV_CMD range)";
+#endif
     default: return ctl_field_name(code);
   }
 }

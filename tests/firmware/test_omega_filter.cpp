@@ -303,6 +303,17 @@ TEST(OmegaFilter, BadGainIsAConfigErrorNamingTheField) {
     const int32_t rc = vsv_controller_init(&c, &st, 0.05f);
     EXPECT_EQ(std::string(vsv_controller_config_field_name(rc)), "rc.Ja_kgm2") << law;
   }
+  // the prediction's own pole: T Bm/Ja >= 1 would make it diverge, named as rc.Bm_nms_rad
+  {
+    vsv_controller_config_t c = cfg_of("smc");
+    c.omega_filter_gain = 0.3f;
+    c.rc.Bm_nms_rad = c.rc.Ja_kgm2 / c.tick_s;
+    vsv_controller_state_t st{};
+    const int32_t rc = vsv_controller_init(&c, &st, 0.05f);
+    EXPECT_EQ(std::string(vsv_controller_config_field_name(rc)), "rc.Bm_nms_rad");
+    c.rc.Bm_nms_rad = 0.5f * c.rc.Ja_kgm2 / c.tick_s;
+    EXPECT_EQ(vsv_controller_init(&c, &st, 0.05f), VSV_OK);
+  }
   // the parameter file path: the schema range, named
   try {
     (void)vsv::config::build_controller_config("rc", 1e-3, "identified", "default", VSV_PARAMS_DIR,

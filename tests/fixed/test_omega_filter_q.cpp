@@ -146,4 +146,48 @@ TEST(OmegaFilterQ, FaultTickHoldsTheFilter) {
   EXPECT_EQ(s.u_prev, 0);
 }
 
+
+// A Q table that did not come from the converter: init refuses prefilter gains that would make
+// the filter diverge (L >= 1, T Bm/Ja >= 1) or that have the wrong sign, naming the field.
+TEST(OmegaFilterQ, InitRefusesADivergentHandMadeTable) {
+  const vsv_controller_config_t f = float_cfg("rc", 0.3f);
+  vsv_controller_q_config_t good{};
+  ASSERT_EQ(vsv_controller_q_config_from_float(&f, &good), VSV_OK);
+  const int32_t y0 = q_of(0.15f, VSV_QF_Y_M);
+  vsv_controller_q_state_t s{};
+  ASSERT_EQ(vsv_controller_q_init(&good, &s, y0), VSV_OK);
+  // packed gain k / 2^(e + 16): w = (e << 16) | (uint16_t)k
+  auto pack = [](int32_t k, int32_t e) {
+    return static_cast<vsv_q_g16_t>((static_cast<uint32_t>(e) << 16) |
+                                    (static_cast<uint32_t>(k) & 0xFFFFu));
+  };
+  ASSERT_EQ(vsv_q_g16_k(pack(24576, -2)), 24576);
+  ASSERT_EQ(vsv_q_g16_e(pack(24576, -2)), -2);
+  struct Case {
+    const char* what;
+    vsv_q_g16_t vsv_controller_q_config_t::*field;
+    vsv_q_g16_t value;
+  };
+  const Case bad[] = {
+      {"L = 1.5", &vsv_controller_q_config_t::omega_filter_l, pack(24576, -2)},
+      {"L = 1", &vsv_controller_q_config_t::omega_filter_l, pack(16384, -2)},
+      {"L < 0", &vsv_controller_q_config_t::omega_filter_l, pack(-100, 0)},
+      {"T Bm/Ja = 1", &vsv_controller_q_config_t::omega_filter_b, pack(16384, -2)},
+      {"T Bm/Ja < 0", &vsv_controller_q_config_t::omega_filter_b, pack(-100, 0)},
+      {"T km/Ja < 0", &vsv_controller_q_config_t::omega_filter_au, pack(-100, 0)},
+      {"T c kq/(S Ja) < 0", &vsv_controller_q_config_t::omega_filter_ax, pack(-100, 0)},
+  };
+  for (const Case& c : bad) {
+    vsv_controller_q_config_t q = good;
+    q.*(c.field) = c.value;
+    vsv_controller_q_state_t st{};
+    EXPECT_EQ(vsv_controller_q_init(&q, &st, y0), VSV_E_CONFIG_BASE - VSV_CTRL_F_OMEGA_FILTER)
+        << c.what;
+  }
+  // just below one is accepted
+  vsv_controller_q_config_t q = good;
+  q.omega_filter_l = pack(16383, -2);
+  EXPECT_EQ(vsv_controller_q_init(&q, &s, y0), VSV_OK);
+}
+
 }  // namespace

@@ -31,7 +31,10 @@
  *     tick's force, S = (S1 + S2)/2), w_f = w_pred + L (w_meas - w_pred); the first accepted
  *     tick sets w_f = w_meas. Every later block (estimator and law) sees w_f instead of
  *     omega_rad_s. A rejected tick (step 1) holds w_f. L = 1 skips the block (one branch):
- *     bit-identical to the controller without it.
+ *     bit-identical to the controller without it. The prediction spans one tick: a caller
+ *     that skips k ticks (the node holding the command, vsv_node.h) makes the next tick
+ *     predict one tick of motion where k + 1 happened; the error, about (1 - L) k T w', then
+ *     decays by (1 - L) per tick (a few ticks at L = 0.3) — a known limit, not compensated.
  *  2. the velocity estimator (vsv_vel_est.h) gives ydot_est_m_s (fed to every law);
  *  3. the reference sample of this tick (vsv_ref.h);
  *  4. the law (vsv_rc.h, vsv_smc.h, vsv_hti.h) gives u_unsat_v;

@@ -87,8 +87,8 @@
  * byte by byte (vsv_codec_put_cmd), VSV_STATUS too (vsv_codec_put_status). No heap, no
  * recursion, no loops except over the 3 sensors / 4 receivers (init, resets) and <= 8 bytes.
  * Measured (-Os, unicorn, tools/mcu/count_instructions.py "node only" = node tick minus the
- * controller step, RC, first 600 ticks of a SIL trace): Cortex-M4F float binding ~105
- * instructions per sensor frame in vsv_node_on_frame (26 of them the CRC), ~530 per tick in
+ * controller step, RC, 3 s SIL trace; docs/mcu.md): Cortex-M4F float binding ~99
+ * instructions per sensor frame in vsv_node_on_frame (26 of them the CRC), ~506 per tick in
  * all outside vsv_controller_step (was ~776 with the generic/fused-float path); state 108 bytes
  * + the controller's state (vsv_controller_state_t or vsv_controller_q_state_t).
  * Thread safety: not re-entrant on one state; call on_frame and tick from the same context
@@ -265,7 +265,10 @@ int32_t vsv_node_config_defaults(vsv_node_config_t *cfg);
 
 /** Name of the field of a vsv_node_init config error: a node field ("sensor_timeout_ticks",
  *  ...) or, for 1..199, the controller's name (vsv_controller_config_field_name, e.g.
- *  "ref.rise_time_s", relative to cfg.ctrl); "" if the code is not a config error. */
+ *  "ref.rise_time_s", relative to cfg.ctrl); "" if the code is not a config error.
+ *  Fixed binding (VSV_NODE_FIXED): the top-level Q fields by name ("ctrl.u_max", ...), a
+ *  module's field by its module only ("ctrl.rc (a field of the fixed-point RC, VSV_RC_F_*)"):
+ *  the Q tables come from the host converter, which names the float field itself. */
 const char *vsv_node_config_field_name(int32_t code);
 
 /** "INIT", "ACTIVE", "FAILSAFE" or "?". */

@@ -64,11 +64,12 @@ static inline int32_t vsv_q_sat64(int64_t x) {
  *  ~6 instructions on Cortex-M0+, no 64-bit arithmetic). Converting the unsigned sum back to
  *  int32_t relies on GCC/Clang's modulo conversion (implementation-defined in C99, 6.3.1.3).
  *  Faster paths, same results (the precision table, the bit-exact host = MCU replays and
- *  tools/mcu/prim_check.py on the emulated core check it): on Armv6-M (Cortex-M0/M0+) inline
- *  asm on the add's own V flag (adds + bvc, 2 instructions when no overflow); on other
- *  GCC/Clang (>= 5) targets __builtin_add_overflow. */
+ *  tools/mcu/prim_check.py on the emulated core check it): on Armv6-M (Cortex-M0/M0+) with GCC
+ *  inline asm on the add's own V flag (adds + bvc, 2 instructions when no overflow; not with
+ *  Clang, whose integrated assembler rejects the `.syntax divided` the block ends with); with
+ *  other GCC/Clang (>= 5) targets __builtin_add_overflow. */
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_add(int32_t a, int32_t b) {
-#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__)
   /* Armv6-M (Cortex-M0/M0+): GCC has no add-with-overflow pattern for Thumb-1 and tests the
    * signs (5 instructions); the add's own V flag is 2 (adds + bvc). On overflow the wrapped
    * sum has the opposite sign of a: saturate to 2^31 + (r >> 31) = INT32_MIN (a < 0) or
@@ -102,7 +103,7 @@ static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_add(int32_t a, int32_t b) {
 /** Saturating subtraction a - b. Formats: a, b and the result share one Q-format.
  *  Exact when no saturation. Saturates: yes. 32-bit only, as vsv_q_add. */
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sub(int32_t a, int32_t b) {
-#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__)
   /* Armv6-M: subs + bvc, as vsv_q_add (the wrapped difference has the opposite sign of a) */
   int32_t r, t;
   __asm__(".syntax unified\n\t"
@@ -368,7 +369,7 @@ static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_sinc_hpi_q14_x15(int32_t ax) {
  * approximation error 4.7e-8, coefficients rounded to Q15 and tuned on the integer grid),
  * Horner in 16x16 MULS on the same x2 = round(ax^2 / 2^15) as vsv_q_sinc_hpi_q14_x15 (so the
  * RC's loop 1 evaluates x^2 once for its sine and its cosine). Max error vs double: precision
- * table (~2-3 LSB of Q15 incl. the 16-bit argument). Even: f(-x) == f(x) (x != INT32_MIN).
+ * table (3.1 LSB of Q15 incl. the 16-bit argument). Even: f(-x) == f(x) (x != INT32_MIN).
  */
 int32_t vsv_q_cos_hpi_q15(int32_t x_q31);
 static inline VSV_Q_ALWAYS_INLINE int32_t vsv_q_cos_hpi_q15_x15(int32_t ax) {
