@@ -273,6 +273,19 @@ TEST(OmegaFilter, FaultTickHoldsTheFilterAndPredictsWithZeroVolts) {
   EXPECT_EQ(bits(st.omega_f_rad_s), bits(want));
 }
 
+// quiet.yaml is documented as "default + L = 0.3": it must stay that, or the figures of
+// docs/control-law.md §12 and the README would silently describe another controller.
+TEST(OmegaFilter, QuietSetIsTheDefaultSetPlusTheFilterGainOnly) {
+  for (const char* law : {"rc", "rc-literal", "smc", "hti"}) {
+    const vsv_controller_config_t d = cfg_of(law, "default");
+    vsv_controller_config_t q = cfg_of(law, "quiet");
+    EXPECT_EQ(bits(d.omega_filter_gain), bits(1.0f)) << law;
+    EXPECT_EQ(bits(q.omega_filter_gain), bits(0.3f)) << law;
+    q.omega_filter_gain = d.omega_filter_gain;
+    EXPECT_EQ(std::memcmp(&d, &q, sizeof d), 0) << law << ": quiet differs from default beyond L";
+  }
+}
+
 TEST(OmegaFilter, BadGainIsAConfigErrorNamingTheField) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
