@@ -45,7 +45,8 @@ endif()
 vsv_add_gtest(vsv_fixed_tests LABEL firmware SOURCES ${_fixed_srcs} LIBS ${_fixed_libs})
 vsv_host_flags(vsv_fixed_tests)
 
-# --- closed loop, identified plant: fixed vs float RC (needs the plant and the config builder).
+# --- closed loop, identified plant: fixed vs float, controller sets default and quiet (needs the
+#     plant and the config builder).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_q.cpp" AND TARGET vsv_controller_config
    AND TARGET vsv_law_q_convert)
   vsv_add_gtest(vsv_fixed_closed_loop LABEL firmware
@@ -60,12 +61,4 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_omega_filter_q.cpp" AND TARGET vsv_c
   vsv_add_gtest(vsv_fixed_omega_filter LABEL firmware SOURCES test_omega_filter_q.cpp
                 LIBS vsv_law_q_convert vsv_law_q vsv_law vsv_controller_config)
   vsv_host_flags(vsv_fixed_omega_filter)
-endif()
-
-# --- closed loop with the prefilter on (quiet.yaml): fixed vs float, as vsv_fixed_closed_loop.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop_quiet_q.cpp" AND TARGET vsv_controller_config
-   AND TARGET vsv_law_q_convert)
-  vsv_add_gtest(vsv_fixed_closed_loop_quiet LABEL firmware SOURCES test_closed_loop_quiet_q.cpp
-                LIBS vsv_law_q_convert vsv_controller_config vsv_sil vsv_plant)
-  vsv_host_flags(vsv_fixed_closed_loop_quiet)
 endif()

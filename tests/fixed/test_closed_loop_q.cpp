@@ -7,8 +7,12 @@
 // float loop's. Also printed: max |u_fixed - u_float| over the run (closed loops drift apart,
 // so this includes the trajectory difference) and the same for a REPLAY, in which the fixed
 // controller is fed the float loop's own measurements (pure arithmetic difference).
+// The same comparison runs with the controller set `default` (prefilter off) and `quiet`
+// (params/controller/quiet.yaml: the motor-speed prefilter on, L = 0.3, docs/control-law.md
+// §12; the fixed side then runs its prefilter twin, vsv_controller_q.h step 1a).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -45,12 +49,12 @@ struct Setup {
   vsv::sil::SilSettings sil;
 };
 
-Setup make_setup(const std::string& law, const std::string& scenario) {
+Setup make_setup(const std::string& law, const std::string& scenario, const char* set) {
   Setup s;
   const std::string dir = VSV_PARAMS_DIR;
   s.pp = vsv::plant::load_plant("identified", dir);
   s.sp = vsv::plant::load_scenario(scenario, dir);
-  s.cf = vsv::config::build_controller_config(law, kTick, "identified", "default", dir);
+  s.cf = vsv::config::build_controller_config(law, kTick, "identified", set, dir);
   const int32_t rc = vsv_controller_q_config_from_float(&s.cf, &s.cq);
   if (rc != VSV_OK) {
     ADD_FAILURE() << "vsv_controller_q_config_from_float: " << rc << " ("
@@ -156,8 +160,9 @@ double replay_max_du(const Setup& s, const Loop& f) {
   return worst;
 }
 
-void compare(const std::string& law, const std::string& scenario, double tol) {
-  const Setup s = make_setup(law, scenario);
+void compare(const std::string& law, const std::string& scenario, double tol,
+             const char* set = "default") {
+  const Setup s = make_setup(law, scenario, set);
   const Loop lf = run_loop(s, false);
   const Loop lq = run_loop(s, true);
   ASSERT_TRUE(lf.ok) << "float loop: " << lf.why;
@@ -190,5 +195,10 @@ TEST(FixedClosedLoop, RcScenario2) { compare("rc", "scenario2", kTol); }
 TEST(FixedClosedLoop, HtiScenario1) { compare("hti", "scenario1", kTol); }
 TEST(FixedClosedLoop, HtiScenario2) { compare("hti", "scenario2", kTol); }
 TEST(FixedClosedLoop, SmcScenario1) { compare("smc", "scenario1", kTol); }
+
+TEST(FixedClosedLoopQuiet, RcScenario1) { compare("rc", "scenario1", kTol, "quiet"); }
+TEST(FixedClosedLoopQuiet, RcScenario2) { compare("rc", "scenario2", kTol, "quiet"); }
+TEST(FixedClosedLoopQuiet, HtiScenario2) { compare("hti", "scenario2", kTol, "quiet"); }
+TEST(FixedClosedLoopQuiet, SmcScenario2) { compare("smc", "scenario2", kTol, "quiet"); }
 
 }  // namespace

@@ -24,67 +24,20 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
-from unicorn import UC_HOOK_CODE
 
 from bench_runner import Q_LAW_FUNCS, Q_LAWS, load_build_q, run_law_q, run_node
 from emu import McuEmulator
+from insn_profile import print_profile, profile_calls, stats
 
 Q_TARGETS = {"rc": 1000}
 
 
-def _stats(xs):
-    a = np.array(xs)
-    return int(a.min()), int(np.median(a)), int(a.max())
-
-
-class _ExclusiveProfile:
-    """Exclusive instruction counts per function while vsv_controller_q_step is on the stack."""
-
-    def __init__(self, emu: McuEmulator):
-        self.emu = emu
-        self._funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
-        self._cache: dict[int, str] = {}
-        self.current: dict[str, int] = {}
-        self.ticks: list[dict[str, int]] = []
-        emu.uc.hook_add(UC_HOOK_CODE, self._on_code)
-
-    def _name(self, addr: int) -> str:
-        n = self._cache.get(addr)
-        if n is None:
-            n = next((name for base, size, name in self._funcs if base <= addr < base + size), "?")
-            self._cache[addr] = n
-        return n
-
-    def _on_code(self, uc, address, size, user_data):
-        if any(f[0] == "vsv_controller_q_step" for f in self.emu._frames):
-            n = self._name(address)
-            self.current[n] = self.current.get(n, 0) + 1
-
-
 def _profile(info: dict, law: str, inp) -> None:
     emu = McuEmulator(info["bench_q_elf"], info["core"])
-    prof = _ExclusiveProfile(emu)
-    orig = emu.call
-
-    def call(func, args=(), watch=(), **kw):
-        prof.current = {}
-        r = orig(func, args, watch, **kw)
-        if func == "vsv_bench_q_law_step":
-            prof.ticks.append(prof.current)
-        return r
-
-    emu.call = call  # type: ignore[method-assign]
+    prof = profile_calls(emu, mark_on=("vsv_bench_q_law_step",), inside="vsv_controller_q_step")
     run_law_q(emu, law, inp)
-    ticks = prof.ticks
-    names = sorted({n for t in ticks for n in t})
-    rows = sorted(((n, int(np.median([t.get(n, 0) for t in ticks]))) for n in names), key=lambda r: -r[1])
-    total = int(np.median([sum(t.values()) for t in ticks]))
-    print(f"\n{info['core']} fixed {law}: median instructions per tick by function inside "
-          f"vsv_controller_q_step (exclusive), total {total}")
-    for n, v in rows:
-        if v:
-            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
+    print_profile(f"{info['core']} fixed {law} inside vsv_controller_q_step", prof.per_call,
+                  skip_first=False)
 
 
 def main_fixed(a, inp) -> int:
@@ -102,13 +55,13 @@ def main_fixed(a, inp) -> int:
             for what, fn in (("controller step", "vsv_controller_q_step"), ("law only", Q_LAW_FUNCS[law]),
                              ("  reference", "vsv_ref_q_step"), ("  estimator", "vsv_vel_est_q_step")):
                 results.append({"core": info["core"], "what": what, "law": law, "function": fn,
-                                "stats": _stats(c[fn]), "fixed": True})
+                                "stats": stats(c[fn]), "fixed": True})
         if info.get("bench_nq_elf") and "rc" in laws:
             # the node image's path: node logic on the fixed binding (vsv_node_q)
             emu = McuEmulator(info["bench_nq_elf"], info["core"])
             _, c = run_node(emu, "rc", inp)
             results.append({"core": info["core"], "what": "node tick", "law": "rc",
-                            "function": "on_frame+tick (nq)", "stats": _stats(c["node_tick"][1:] or c["node_tick"]),
+                            "function": "on_frame+tick (nq)", "stats": stats(c["node_tick"][1:] or c["node_tick"]),
                             "activation_tick": c["node_tick"][0], "measured_stack_bytes": max(c["stack_bytes"]),
                             "fixed": True})
     print(f"inputs: {inp.source}, {len(inp)} ticks; fixed-point controller (vsv_law_q), "

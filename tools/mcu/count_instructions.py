@@ -29,15 +29,14 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_runner import LAW_FUNCS, LAWS, run_law, run_node  # noqa: E402
-from unicorn import UC_HOOK_CODE  # noqa: E402
 from emu import EmuError, McuEmulator  # noqa: E402
 from elf32 import ElfError  # noqa: E402
 from inputs import InputError, load  # noqa: E402
 from mcu_build import BuildError, load_build  # noqa: E402
+from insn_profile import print_profile, profile_calls, stats  # noqa: E402
 
 # Issue 4: "RC law <= 250 instructions per tick on Cortex-M4F (float), <= 1,000 on M0+ (fixed);
 # whole node tick <= 600 on M4F". Printed against the law alone (vsv_rc_step) and, as the strict
@@ -46,93 +45,17 @@ TARGETS = {("cortex-m4f", "law only", "rc"): 250, ("cortex-m4f", "controller ste
            ("cortex-m4f", "node tick", "rc"): 600, ("cortex-m0plus", "controller step", "rc"): 1000}
 
 
-def stats(xs: list[int]) -> tuple[int, int, int]:
-    a = np.array(xs)
-    return int(a.min()), int(np.median(a)), int(a.max())
-
-
-class FunctionProfile:
-    """Exclusive instruction counts per function, per emulator call (an extra code hook)."""
-
-    def __init__(self, emu: McuEmulator):
-        self.emu = emu
-        funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
-        self._funcs = funcs
-        self._cache: dict[int, str] = {}
-        self.current: dict[str, int] = {}
-        self.per_call: list[dict[str, int]] = []
-        emu.uc.hook_add(UC_HOOK_CODE, self._on_code)
-
-    def _name(self, addr: int) -> str:
-        n = self._cache.get(addr)
-        if n is None:
-            n = "?"
-            for base, size, name in self._funcs:
-                if base <= addr < base + size:
-                    n = name
-                    break
-            self._cache[addr] = n
-        return n
-
-    def _on_code(self, uc, address, size, user_data):
-        # Only inside a watched function (the counted ones: vsv_controller_step, or
-        # vsv_node_on_frame / vsv_node_tick), so the bench's own work is left out. emu.py's
-        # hook was added first and has already pushed/popped its frame for this address.
-        if not self.emu._frames:
-            return
-        n = self._name(address)
-        self.current[n] = self.current.get(n, 0) + 1
-
-    def mark(self) -> None:
-        """End of one tick's call(s): store and reset the running counts."""
-        self.per_call.append(self.current)
-        self.current = {}
-
-
-def print_profile(title: str, per_tick: list[dict[str, int]], exclude: tuple[str, ...]) -> None:
-    ticks = per_tick[1:] or per_tick
-    names = sorted({n for t in ticks for n in t} - set(exclude))
-    rows = [(n, int(np.median([t.get(n, 0) for t in ticks]))) for n in names]
-    total = int(np.median([sum(v for k, v in t.items() if k not in exclude) for t in ticks]))
-    rows.sort(key=lambda r: -r[1])
-    print(f"\n{title}: median instructions per tick by function (exclusive), total {total}")
-    for n, v in rows:
-        if v:
-            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
-
-
 def run_profile(build_dir: str, law: str, inp) -> None:
     info = load_build(build_dir)
     emu = McuEmulator(info["bench_elf"], info["core"])
-    prof = FunctionProfile(emu)
-    orig_call = emu.call
-
-    def call_and_mark(func, args=(), watch=(), limit=None, **kw):
-        prof.current = {}
-        r = orig_call(func, args, watch, **({"limit": limit} if limit else {}))
-        if func in ("vsv_bench_law_step", "vsv_bench_node_run"):
-            prof.mark()
-        return r
-
-    emu.call = call_and_mark  # type: ignore[method-assign]
+    prof = profile_calls(emu, mark_on=("vsv_bench_law_step", "vsv_bench_node_run"))
     run_law(emu, law, inp)
-    print_profile(f"{info['core']} {law} controller step (vsv_controller_step)", prof.per_call, ())
-    prof.per_call = []
+    print_profile(f"{info['core']} {law} controller step (vsv_controller_step)", prof.per_call)
     emu2 = McuEmulator(info["bench_elf"], info["core"])
-    prof2 = FunctionProfile(emu2)
-    orig2 = emu2.call
-
-    def call_and_mark2(func, args=(), watch=(), limit=None, **kw):
-        prof2.current = {}
-        r = orig2(func, args, watch, **({"limit": limit} if limit else {}))
-        if func == "vsv_bench_node_run":
-            prof2.mark()
-        return r
-
-    emu2.call = call_and_mark2  # type: ignore[method-assign]
+    prof2 = profile_calls(emu2, mark_on=("vsv_bench_node_run",))
     run_node(emu2, law, inp)
     print_profile(f"{info['core']} {law} node tick (vsv_node_on_frame x n + vsv_node_tick)",
-                  prof2.per_call, ())
+                  prof2.per_call)
 
 
 def _main_fixed(a) -> int:

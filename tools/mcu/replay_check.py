@@ -86,6 +86,45 @@ def perturbed(inp, row: int):
     return Inputs(inp.tick, rows, inp.source + f" (row {row} perturbed)")
 
 
+def compare_rows(label: str, host_rows: list[bytes], mcu_rows: list[bytes], inp, perturb_row: int,
+                 describe_row) -> tuple[int, int]:
+    """Host rows against MCU rows of one (core, path, law): (0, ticks counted) when they agree
+    (or, with perturb_row >= 0, when the perturbation is detected at or after its row), else
+    (1, 0) after printing why."""
+    if len(host_rows) != len(mcu_rows):
+        print(f"{label}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
+        return 1, 0
+    if perturb_row >= 0:
+        diff = [k for k, (h, m) in enumerate(zip(host_rows, mcu_rows)) if h != m]
+        if not diff or diff[0] < perturb_row:
+            print(f"negative control FAILED: {label}: an 8-ulp change of "
+                  f"row {perturb_row} gave first difference at {diff[:1] or 'none'}")
+            return 1, 0
+        print(f"{label} 8-ulp input change at row {perturb_row} detected ({len(diff)} rows differ)")
+        return 0, 1
+    for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
+        if h != m:
+            print(f"MISMATCH {label} at row {k} (tick {int(inp.tick[k])}), "
+                  f"first differing field {first_diff_field(h, m)}:\n"
+                  f"  inputs: {inp.rows[k].tolist()}\n  host: {describe_row(h)}\n  mcu:  {describe_row(m)}")
+            return 1, 0
+    distinct = len(set(host_rows))
+    if distinct < 2:
+        print(f"{label}: outputs never change over {len(host_rows)} rows: "
+              f"the comparison would prove nothing")
+        return 1, 0
+    print(f"{label} {len(host_rows):>5} ticks identical ({distinct} distinct outputs)")
+    return 0, len(host_rows)
+
+
+def load_inputs(a):
+    """The rows to replay: --inputs (or synthetic -n), cut to --rows, plus the --edge rows."""
+    inp = load(a.inputs, a.n)
+    if a.rows > 0:
+        inp = truncated(inp, a.rows)
+    return with_edge_cases(inp) if a.edge else inp
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("build_dir")
@@ -131,11 +170,7 @@ def main(argv=None) -> int:
             raise BuildError(f"{a.build_dir}: no bench image (vsv_law missing from the build)")
         if not Path(a.host).is_file():
             raise BuildError(f"{a.host}: host bench executable not found")
-        inp = load(a.inputs, a.n)
-        if a.rows > 0:
-            inp = truncated(inp, a.rows)
-        if a.edge:
-            inp = with_edge_cases(inp)
+        inp = load_inputs(a)
         laws = [x for x in a.laws.split(",") if x]
         paths = [x for x in a.paths.split(",") if x]
         for x in laws:
@@ -154,33 +189,11 @@ def main(argv=None) -> int:
                     emu = McuEmulator(info["bench_elf"], info["core"])
                     mcu_inp = perturbed(inp, a.perturb_row) if a.perturb_row >= 0 else inp
                     mcu_rows, _ = (run_law(emu, law, mcu_inp) if path == "law" else run_node(emu, law, mcu_inp))
-                    if len(host_rows) != len(mcu_rows):
-                        print(f"{info['core']} {path} {law}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
-                        return 1
-                    if a.perturb_row >= 0:
-                        diff = [k for k, (h, m) in enumerate(zip(host_rows, mcu_rows)) if h != m]
-                        if not diff or diff[0] < a.perturb_row:
-                            print(f"negative control FAILED: {info['core']} {path} {law}: an 8-ulp change of "
-                                  f"row {a.perturb_row} gave first difference at {diff[:1] or 'none'}")
-                            return 1
-                        print(f"{info['core']:<14} {path:<5} {law:<11} 8-ulp input change at row "
-                              f"{a.perturb_row} detected ({len(diff)} rows differ)")
-                        total += 1
-                        continue
-                    for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
-                        if h != m:
-                            print(f"MISMATCH {info['core']} {path} {law} at row {k} (tick {int(inp.tick[k])}), "
-                                  f"first differing field {first_diff_field(h, m)}:\n"
-                                  f"  inputs: {inp.rows[k].tolist()}\n  host: {describe(h)}\n  mcu:  {describe(m)}")
-                            return 1
-                    distinct = len(set(host_rows))
-                    if distinct < 2:
-                        print(f"{info['core']} {path} {law}: outputs never change over {len(host_rows)} rows: "
-                              f"the comparison would prove nothing")
-                        return 1
-                    print(f"{info['core']:<14} {path:<5} {law:<11} {len(host_rows):>5} ticks identical "
-                          f"({distinct} distinct outputs)")
-                    total += len(host_rows)
+                    rc, n = compare_rows(f"{info['core']:<14} {path:<5} {law:<11}", host_rows, mcu_rows,
+                                         inp, a.perturb_row, describe)
+                    if rc:
+                        return rc
+                    total += n
     except (BuildError, ElfError, EmuError, InputError) as e:
         print(f"replay_check: error: {e}", file=sys.stderr)
         return 2
@@ -193,7 +206,8 @@ def main(argv=None) -> int:
 
 
 def main_fixed(a) -> int:
-    """--fixed: the same comparison for the fixed-point bench (law path; no fixed node yet)."""
+    """--fixed: the same comparison for the fixed-point law bench (law path; the fixed node
+    path is --fixed-node, through main)."""
     laws = [x for x in a.laws.split(",") if x] if a.laws != "rc,rc-literal,smc,hti" else list(Q_LAWS)
     try:
         info = load_build_q(a.build_dir)
@@ -204,11 +218,7 @@ def main_fixed(a) -> int:
                 raise BuildError(f"law '{x}' has no fixed-point twin (fixed laws: {', '.join(Q_LAWS)})")
         if [x for x in a.paths.split(",") if x] not in (["law"], ["law", "node"]):
             raise BuildError(f"--paths {a.paths}: the fixed-point bench has the law path only")
-        inp = load(a.inputs, a.n)
-        if a.rows > 0:
-            inp = truncated(inp, a.rows)
-        if a.edge:
-            inp = with_edge_cases(inp)
+        inp = load_inputs(a)
         total = 0
         with tempfile.TemporaryDirectory() as td:
             inp_file = Path(td) / "inputs.hex"
@@ -218,33 +228,11 @@ def main_fixed(a) -> int:
                 emu = McuEmulator(info["bench_q_elf"], info["core"])
                 mcu_inp = perturbed(inp, a.perturb_row) if a.perturb_row >= 0 else inp
                 mcu_rows, _ = run_law_q(emu, law, mcu_inp)
-                if len(host_rows) != len(mcu_rows):
-                    print(f"{info['core']} fixed {law}: host gave {len(host_rows)} rows, MCU {len(mcu_rows)}")
-                    return 1
-                if a.perturb_row >= 0:
-                    diff = [k for k, (h, m) in enumerate(zip(host_rows, mcu_rows)) if h != m]
-                    if not diff or diff[0] < a.perturb_row:
-                        print(f"negative control FAILED: {info['core']} fixed {law}: an 8-ulp change of "
-                              f"row {a.perturb_row} gave first difference at {diff[:1] or 'none'}")
-                        return 1
-                    print(f"{info['core']:<14} fixed {law:<5} 8-ulp input change at row {a.perturb_row} "
-                          f"detected ({len(diff)} rows differ)")
-                    total += 1
-                    continue
-                for k, (h, m) in enumerate(zip(host_rows, mcu_rows)):
-                    if h != m:
-                        print(f"MISMATCH {info['core']} fixed {law} at row {k} (tick {int(inp.tick[k])}), "
-                              f"first differing field {first_diff_field(h, m)}:\n"
-                              f"  inputs: {inp.rows[k].tolist()}\n  host: {describe_q(h)}\n  mcu:  {describe_q(m)}")
-                        return 1
-                distinct = len(set(host_rows))
-                if distinct < 2:
-                    print(f"{info['core']} fixed {law}: outputs never change over {len(host_rows)} rows: "
-                          f"the comparison would prove nothing")
-                    return 1
-                print(f"{info['core']:<14} fixed {law:<5} {len(host_rows):>5} ticks identical "
-                      f"({distinct} distinct outputs)")
-                total += len(host_rows)
+                rc, n = compare_rows(f"{info['core']:<14} fixed {law:<5}", host_rows, mcu_rows, inp,
+                                     a.perturb_row, describe_q)
+                if rc:
+                    return rc
+                total += n
     except (BuildError, ElfError, EmuError, InputError) as e:
         print(f"replay_check: error: {e}", file=sys.stderr)
         return 2

@@ -38,7 +38,9 @@
  * Complexity: O(1), a fixed number of float operations, no loops, no heap, no recursion.
  * Cost: every config-only product and quotient is computed once by vsv_rc_init (vsv_rc_derived_t)
  * and the boundary layer, its slope and G(y) are inlined; G(y) is taken from
- * vsv_law_in_t.flow_gain_m_rad when the caller has it (vsv_controller: the estimator's);
+ * vsv_law_in_t.flow_gain_m_rad when the caller has it (vsv_controller: the estimator's; any
+ * value > 0 is trusted, so a caller filling vsv_law_in_t field by field must zero the struct or
+ * set 0, which makes the RC compute G itself);
  * docs/mcu.md gives the instructions per tick on a Cortex-M4F. The config must not change
  * between vsv_rc_init and vsv_rc_step.
  */

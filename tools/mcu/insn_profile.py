@@ -1,0 +1,90 @@
+"""Per-function instruction profiles on the emulated core, shared by count_instructions.py
+(float bench) and count_fixed.py (fixed-point bench).
+
+    prof = profile_calls(emu, mark_on=("vsv_bench_law_step",), inside="vsv_controller_q_step")
+    run_law(emu, law, inp)                 # one entry in prof.per_call per marked call
+    print_profile("title", prof.per_call)
+
+Exclusive counts: each executed instruction is charged to the function whose address range
+holds it, counted only while one of the emulator's watched functions is on its call stack (or,
+with `inside`, while that function is); the bench's own work is left out.
+"""
+from __future__ import annotations
+
+import numpy as np
+from unicorn import UC_HOOK_CODE
+
+from emu import McuEmulator
+
+
+def stats(xs: list[int]) -> tuple[int, int, int]:
+    """(min, median, max) of per-tick counts."""
+    a = np.array(xs)
+    return int(a.min()), int(np.median(a)), int(a.max())
+
+
+class FunctionProfile:
+    """Exclusive instruction counts per function, per marked emulator call (an extra code hook)."""
+
+    def __init__(self, emu: McuEmulator, inside: str | None = None):
+        self.emu = emu
+        self.inside = inside
+        self._funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
+        self._cache: dict[int, str] = {}
+        self.current: dict[str, int] = {}
+        self.per_call: list[dict[str, int]] = []
+        emu.uc.hook_add(UC_HOOK_CODE, self._on_code)
+
+    def _name(self, addr: int) -> str:
+        n = self._cache.get(addr)
+        if n is None:
+            n = next((name for base, size, name in self._funcs if base <= addr < base + size), "?")
+            self._cache[addr] = n
+        return n
+
+    def _on_code(self, uc, address, size, user_data):
+        # emu.py's hook was added first and has already pushed/popped its frame for this address.
+        frames = self.emu._frames
+        if not frames or (self.inside is not None and not any(f[0] == self.inside for f in frames)):
+            return
+        n = self._name(address)
+        self.current[n] = self.current.get(n, 0) + 1
+
+    def mark(self) -> None:
+        """End of one tick's call(s): store and reset the running counts."""
+        self.per_call.append(self.current)
+        self.current = {}
+
+
+def profile_calls(emu: McuEmulator, mark_on: tuple[str, ...], inside: str | None = None) -> FunctionProfile:
+    """A FunctionProfile on emu whose counts restart at every emu.call and are stored (one
+    entry per tick) after every call of a function in mark_on."""
+    prof = FunctionProfile(emu, inside)
+    orig = emu.call
+
+    def call_and_mark(func, args=(), watch=(), **kw):
+        prof.current = {}
+        if kw.get("limit") is None:
+            kw.pop("limit", None)
+        r = orig(func, args, watch, **kw)
+        if func in mark_on:
+            prof.mark()
+        return r
+
+    emu.call = call_and_mark  # type: ignore[method-assign]
+    return prof
+
+
+def print_profile(title: str, per_tick: list[dict[str, int]], exclude: tuple[str, ...] = (),
+                  skip_first: bool = True) -> None:
+    """Median per tick and share of the total, per function, largest first (tick 0, the
+    activation, left out unless skip_first is False)."""
+    ticks = (per_tick[1:] or per_tick) if skip_first else per_tick
+    names = sorted({n for t in ticks for n in t} - set(exclude))
+    rows = [(n, int(np.median([t.get(n, 0) for t in ticks]))) for n in names]
+    total = int(np.median([sum(v for k, v in t.items() if k not in exclude) for t in ticks]))
+    rows.sort(key=lambda r: -r[1])
+    print(f"\n{title}: median instructions per tick by function (exclusive), total {total}")
+    for n, v in rows:
+        if v:
+            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
