@@ -118,6 +118,25 @@ if(have_host_bench AND TARGET vsv-sil)
   endforeach()
 endif()
 
+# The instructions-per-tick benchmark (a benchmark: figures are printed, never asserted) still
+# runs on both images, with its per-function and by-source profiles: a smoke check of the tool,
+# 30 synthetic rows, RC only. (PASS_REGULAR_EXPRESSION ignores the exit code: an error message
+# or a traceback fails the test through FAIL_REGULAR_EXPRESSION.)
+add_test(NAME cross_count_instructions_smoke
+         COMMAND ${py} ${src}/tools/mcu/count_instructions.py ${src}/build/cortex-m4f -n 30
+                 --laws rc --profile rc --by-source)
+add_test(NAME cross_count_instructions_fixed_smoke
+         COMMAND ${py} ${src}/tools/mcu/count_instructions.py ${src}/build/cortex-m0plus --fixed
+                 -n 30 --laws rc --profile rc)
+set_tests_properties(cross_count_instructions_smoke PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED cross_cortex-m4f
+                     PASS_REGULAR_EXPRESSION "by inlined source function.*vsv_node_on_frame / vsv_codec_crc8_frame8"
+                     FAIL_REGULAR_EXPRESSION "Traceback|error:")
+set_tests_properties(cross_count_instructions_fixed_smoke PROPERTIES LABELS cross
+                     FIXTURES_REQUIRED cross_cortex-m0plus
+                     PASS_REGULAR_EXPRESSION "vsv_rc_q_step"
+                     FAIL_REGULAR_EXPRESSION "Traceback|error:")
+
 # Negative control: an 8-ulp change of one input (y of row 40) on the MCU side must be reported.
 if(have_host_bench)
   add_test(NAME cross_replay_negative_control

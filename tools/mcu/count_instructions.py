@@ -3,6 +3,7 @@
 
     .venv/bin/python tools/mcu/count_instructions.py build/cortex-m4f [build/cortex-m0plus]
         [--inputs trace.csv] [-n 2000] [--laws rc,rc-literal,smc,hti] [--json out.json]
+        [--profile LAW [--by-source]]
 
 Loads the bench image (vsv_bench_<part>.elf) in unicorn (tools/mcu/emu.py), replays the
 inputs row by row and counts executed instructions inclusively per function:
@@ -21,6 +22,9 @@ This is a benchmark (prints figures, never fails on a target); instructions are 
 instruction inside the counted functions is charged to the function whose address range holds
 it), median per tick, for the controller-step path (inside vsv_controller_step) and for the
 node-tick path (inside vsv_node_on_frame / vsv_node_tick), with the share of the total.
+--by-source splits the node-tick path by innermost inlined source function instead (the CRC,
+E2E check and decode inlined into vsv_node_on_frame, the estimator into the controller step...;
+insn_profile.source_attribution).
 """
 from __future__ import annotations
 
@@ -36,7 +40,7 @@ from emu import EmuError, McuEmulator  # noqa: E402
 from elf32 import ElfError  # noqa: E402
 from inputs import InputError, load  # noqa: E402
 from mcu_build import BuildError, load_build  # noqa: E402
-from insn_profile import print_profile, profile_calls, stats  # noqa: E402
+from insn_profile import print_profile, profile_calls, source_attribution, stats  # noqa: E402
 
 # Issue 4: "RC law <= 250 instructions per tick on Cortex-M4F (float), <= 1,000 on M0+ (fixed);
 # whole node tick <= 600 on M4F". Printed against the law alone (vsv_rc_step) and, as the strict
@@ -45,17 +49,18 @@ TARGETS = {("cortex-m4f", "law only", "rc"): 250, ("cortex-m4f", "controller ste
            ("cortex-m4f", "node tick", "rc"): 600, ("cortex-m0plus", "controller step", "rc"): 1000}
 
 
-def run_profile(build_dir: str, law: str, inp) -> None:
+def run_profile(build_dir: str, law: str, inp, by_source: bool = False) -> None:
     info = load_build(build_dir)
     emu = McuEmulator(info["bench_elf"], info["core"])
     prof = profile_calls(emu, mark_on=("vsv_bench_law_step", "vsv_bench_node_run"))
     run_law(emu, law, inp)
     print_profile(f"{info['core']} {law} controller step (vsv_controller_step)", prof.per_call)
     emu2 = McuEmulator(info["bench_elf"], info["core"])
-    prof2 = profile_calls(emu2, mark_on=("vsv_bench_node_run",))
+    prof2 = profile_calls(emu2, mark_on=("vsv_bench_node_run",), by_source=by_source)
     run_node(emu2, law, inp)
-    print_profile(f"{info['core']} {law} node tick (vsv_node_on_frame x n + vsv_node_tick)",
-                  prof2.per_call)
+    per_tick = source_attribution(info["bench_elf"], prof2.per_call) if by_source else prof2.per_call
+    print_profile(f"{info['core']} {law} node tick (vsv_node_on_frame x n + vsv_node_tick)"
+                  + (", by inlined source function" if by_source else ""), per_tick)
 
 
 def _main_fixed(a) -> int:
@@ -77,6 +82,9 @@ def main(argv=None) -> int:
     ap.add_argument("--json")
     ap.add_argument("--profile", metavar="LAW",
                     help="also print a per-function attribution (exclusive) for this law")
+    ap.add_argument("--by-source", action="store_true",
+                    help="with --profile: split the node tick by inlined source function "
+                         "(debug line tables, arm-none-eabi-addr2line)")
     ap.add_argument("--fixed", action="store_true",
                     help="the fixed-point controller (vsv_law_q) on the M0+: vsv_bench_q_<part>.elf, "
                          "laws rc,smc,hti (tools/mcu/count_fixed.py)")
@@ -147,7 +155,7 @@ def main(argv=None) -> int:
             return 2
         try:
             for bd in a.build_dirs:
-                run_profile(bd, a.profile, inp)
+                run_profile(bd, a.profile, inp, a.by_source)
         except (BuildError, ElfError, EmuError) as e:
             print(f"count_instructions: error: {e}", file=sys.stderr)
             return 2

@@ -8,13 +8,24 @@
 Exclusive counts: each executed instruction is charged to the function whose address range
 holds it, counted only while one of the emulator's watched functions is on its call stack (or,
 with `inside`, while that function is); the bench's own work is left out.
+
+    prof = profile_calls(emu, mark_on=(...), by_source=True)   # count addresses instead
+    print_profile("title", source_attribution(elf_path, prof.per_call))
+
+With by_source, each instruction is charged to "function / innermost inlined function" from the
+ELF's debug line tables (arm-none-eabi-addr2line -i): the split of a function whose callees are
+inlined (the node tick's CRC, E2E check, decode...). Approximate at the edges: the compiler
+interleaves the instructions of neighbouring inlined bodies.
 """
 from __future__ import annotations
+
+import subprocess
 
 import numpy as np
 from unicorn import UC_HOOK_CODE
 
 from emu import McuEmulator
+from mcu_build import tool
 
 
 def stats(xs: list[int]) -> tuple[int, int, int]:
@@ -26,9 +37,10 @@ def stats(xs: list[int]) -> tuple[int, int, int]:
 class FunctionProfile:
     """Exclusive instruction counts per function, per marked emulator call (an extra code hook)."""
 
-    def __init__(self, emu: McuEmulator, inside: str | None = None):
+    def __init__(self, emu: McuEmulator, inside: str | None = None, by_source: bool = False):
         self.emu = emu
         self.inside = inside
+        self.by_source = by_source  # count per address (hex string keys); see source_attribution
         self._funcs = sorted(((s.value & ~1, s.size, s.name) for s in emu.elf.functions() if s.size > 0))
         self._cache: dict[int, str] = {}
         self.current: dict[str, int] = {}
@@ -47,7 +59,7 @@ class FunctionProfile:
         frames = self.emu._frames
         if not frames or (self.inside is not None and not any(f[0] == self.inside for f in frames)):
             return
-        n = self._name(address)
+        n = hex(address) if self.by_source else self._name(address)
         self.current[n] = self.current.get(n, 0) + 1
 
     def mark(self) -> None:
@@ -56,10 +68,11 @@ class FunctionProfile:
         self.current = {}
 
 
-def profile_calls(emu: McuEmulator, mark_on: tuple[str, ...], inside: str | None = None) -> FunctionProfile:
+def profile_calls(emu: McuEmulator, mark_on: tuple[str, ...], inside: str | None = None,
+                  by_source: bool = False) -> FunctionProfile:
     """A FunctionProfile on emu whose counts restart at every emu.call and are stored (one
     entry per tick) after every call of a function in mark_on."""
-    prof = FunctionProfile(emu, inside)
+    prof = FunctionProfile(emu, inside, by_source)
     orig = emu.call
 
     def call_and_mark(func, args=(), watch=(), **kw):
@@ -75,6 +88,36 @@ def profile_calls(emu: McuEmulator, mark_on: tuple[str, ...], inside: str | None
     return prof
 
 
+def source_attribution(elf_path: str, per_tick: list[dict[str, int]]) -> list[dict[str, int]]:
+    """Per-address counts (a by_source profile) -> per-tick counts keyed "function / innermost
+    inlined function" (just "function" when nothing is inlined there), one addr2line run."""
+    addrs = sorted({a for t in per_tick for a in t}, key=lambda a: int(a, 16))
+    out = subprocess.run([tool("addr2line"), "-a", "-f", "-i", "-e", str(elf_path)] + addrs,
+                         check=True, capture_output=True, text=True).stdout.splitlines()
+    chains: dict[str, list[str]] = {}
+    cur = None
+    i = 0
+    while i < len(out):  # "0x...", then (function, file:line) pairs, innermost first
+        if out[i].startswith("0x"):
+            cur = hex(int(out[i], 16))
+            chains[cur] = []
+            i += 1
+        else:
+            chains[cur].append(out[i])
+            i += 2
+    def key(a: str) -> str:
+        c = chains.get(a) or ["?"]
+        return c[-1] if len(c) == 1 else f"{c[-1]} / {c[0]}"
+    res = []
+    for t in per_tick:
+        d: dict[str, int] = {}
+        for a, n in t.items():
+            k = key(a)
+            d[k] = d.get(k, 0) + n
+        res.append(d)
+    return res
+
+
 def print_profile(title: str, per_tick: list[dict[str, int]], exclude: tuple[str, ...] = (),
                   skip_first: bool = True) -> None:
     """Median per tick and share of the total, per function, largest first (tick 0, the
@@ -85,6 +128,7 @@ def print_profile(title: str, per_tick: list[dict[str, int]], exclude: tuple[str
     total = int(np.median([sum(v for k, v in t.items() if k not in exclude) for t in ticks]))
     rows.sort(key=lambda r: -r[1])
     print(f"\n{title}: median instructions per tick by function (exclusive), total {total}")
+    w = max([34] + [len(n) + 2 for n, v in rows if v])
     for n, v in rows:
         if v:
-            print(f"  {n:<34}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
+            print(f"  {n:<{w}}{v:>7}  {100.0 * v / max(total, 1):5.1f} %")
