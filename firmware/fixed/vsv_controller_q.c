@@ -70,6 +70,15 @@ int32_t vsv_controller_q_set_demand(const vsv_controller_q_config_t *cfg,
   return vsv_ref_q_set_demand(&cfg->ref, &st->ref, demand);
 }
 
+int32_t vsv_controller_q_note_hold(vsv_controller_q_state_t *st) {
+  if (st == NULL) return VSV_E_NULL;
+  if (st->magic != VSV_CTRL_Q_MAGIC) return VSV_E_STATE;
+  /* the prefilter's "not started" value of init: the next accepted tick takes w_f = omega
+   * (omega_prefilter_q); with the filter off omega_f is INT32_MIN already */
+  st->omega_f = INT32_MIN;
+  return VSV_OK;
+}
+
 static void out_safe(vsv_controller_q_out_t *out, uint32_t status) {
   out->u = 0;
   out->status = status;

@@ -124,6 +124,19 @@ int32_t vsv_controller_set_demand(const vsv_controller_config_t *cfg, vsv_contro
   return vsv_ref_set_demand(&cfg->ref, &st->ref, demand_m);
 }
 
+int32_t vsv_controller_note_hold(vsv_controller_state_t *st) {
+  if (st == NULL) {
+    return VSV_E_NULL;
+  }
+  if (st->magic != VSV_CTRL_MAGIC) {
+    return VSV_E_STATE;
+  }
+  /* the prefilter's "not started" state of init: the next accepted tick takes w_f = w_meas
+   * (vsv_controller_omega_prefilter); at L = 1 the block never runs and the flag stays 0 */
+  st->omega_f_started = 0u;
+  return VSV_OK;
+}
+
 static void out_safe(vsv_controller_out_t *out, uint32_t status) {
   out->u_v = 0.0f;
   out->status = status;

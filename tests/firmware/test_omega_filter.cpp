@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -271,6 +272,148 @@ TEST(OmegaFilter, FaultTickHoldsTheFilterAndPredictsWithZeroVolts) {
   m.omega_rad_s = 13.0f;
   ASSERT_EQ(vsv_controller_step(&c, &st, &m, &o), VSV_OK);
   EXPECT_EQ(bits(st.omega_f_rad_s), bits(want));
+}
+
+// The node's hold (vsv_node.c: no sensor set, the last command held, step not called):
+// vsv_controller_note_hold on every held tick restarts the filter, so the first tick after the
+// hold takes w_f = w_meas (the first-tick rule of init) instead of predicting one tick where
+// k + 1 happened. Closed loop on a plant with the design motor model (the prediction explains
+// the motion exactly, up to rounding), driven through a demand step: the motor speed ramps.
+struct MotorPlant {
+  const vsv_rc_config_t& m;
+  float T, x2, y, w;
+  void advance(float u) {  // one tick with u applied (Euler, the model of vsv_controller.c)
+    const float s_bar = 0.5f * (m.S1_m2 + m.S2_m2);
+    w += T * (m.km_nm_v * u - m.Bm_nms_rad * w - m.pump_torque_coupling * m.kq_m3_rad * x2 / s_bar) /
+         m.Ja_kgm2;
+    y += T * (m.kq_m3_rad / s_bar) * w;
+  }
+  vsv_meas_t meas() const { return vsv_meas_t{y, x2, w}; }
+};
+
+TEST(OmegaFilter, NoteHoldRestartsTheFilterFromTheMeasurementAfterAHold) {
+  vsv_controller_config_t c = cfg_of("rc");
+  c.omega_filter_gain = 0.3f;
+  const float L = c.omega_filter_gain;
+  for (int k_hold : {1, 3, 10}) {
+    vsv_controller_state_t st{};
+    ASSERT_EQ(vsv_controller_init(&c, &st, 0.05f), VSV_OK);
+    ASSERT_EQ(vsv_controller_set_demand(&c, &st, 0.0505f), VSV_OK);
+    MotorPlant p{c.rc, c.tick_s, 1400.0f, 0.05f, 0.0f};
+    vsv_controller_out_t o{};
+    float worst_before = 0.0f;
+    for (int k = 0; k < 40; ++k) {  // into the transient
+      const vsv_meas_t mk = p.meas();
+      ASSERT_EQ(vsv_controller_step(&c, &st, &mk, &o), VSV_OK);
+      worst_before = std::fmax(worst_before, std::fabs(st.omega_f_rad_s - p.w));
+      p.advance(o.u_v);
+    }
+    const float u_held = o.u_v;
+    const float w_before = p.w;
+    // the hold: the plant runs on with the held voltage, the controller is not stepped
+    vsv_controller_state_t with = st, without = st;
+    for (int k = 0; k < k_hold; ++k) {
+      ASSERT_EQ(vsv_controller_note_hold(&with), VSV_OK);
+      p.advance(u_held);
+    }
+    // only the "not started" flag changed (the state of init's first tick)
+    vsv_controller_state_t expect = st;
+    expect.omega_f_started = 0u;
+    EXPECT_EQ(std::memcmp(&with, &expect, sizeof expect), 0) << "k " << k_hold;
+    const vsv_meas_t m = p.meas();
+    vsv_controller_out_t o_with{}, o_without{};
+    ASSERT_EQ(vsv_controller_step(&c, &with, &m, &o_with), VSV_OK);
+    ASSERT_EQ(vsv_controller_step(&c, &without, &m, &o_without), VSV_OK);
+    // re-seeded: exactly the measurement, as the first tick after init
+    EXPECT_EQ(bits(with.omega_f_rad_s), bits(m.omega_rad_s)) << "k " << k_hold;
+    EXPECT_EQ(with.omega_f_started, 1u);
+    // without the restart the one-tick prediction lags: (1 - L) of the k ticks' motion
+    const float lag = m.omega_rad_s - without.omega_f_rad_s;
+    const float w_dot = (m.omega_rad_s - w_before) / (c.tick_s * static_cast<float>(k_hold));
+    const float lag_expected = (1.0f - L) * static_cast<float>(k_hold) * c.tick_s * w_dot;
+    std::printf("k %d: w' %.1f rad/s^2, lag without the restart %.4g rad/s ((1-L) k T w' %.4g), "
+                "filter error before the hold <= %.2g\n",
+                k_hold, static_cast<double>(w_dot), static_cast<double>(lag),
+                static_cast<double>(lag_expected), static_cast<double>(worst_before));
+    EXPECT_NE(bits(with.omega_f_rad_s), bits(without.omega_f_rad_s)) << "k " << k_hold;
+    EXPECT_GT(std::fabs(lag), 100.0f * worst_before) << "k " << k_hold;  // not rounding
+    EXPECT_NEAR(lag, lag_expected, 0.2f * std::fabs(lag_expected)) << "k " << k_hold;
+    EXPECT_NE(bits(o_with.u_v), bits(o_without.u_v)) << "k " << k_hold;  // the law sees it
+    // after the restart the filter tracks again (the model explains the motion)
+    for (int k = 0; k < 20; ++k) {
+      p.advance(o_with.u_v);
+      const vsv_meas_t mk = p.meas();
+      ASSERT_EQ(vsv_controller_step(&c, &with, &mk, &o_with), VSV_OK);
+      EXPECT_LE(std::fabs(with.omega_f_rad_s - p.w), std::fmax(10.0f * worst_before, 1e-4f))
+          << "k " << k_hold << " tick " << k;
+    }
+  }
+}
+
+// L = 1 (filter off): note_hold changes no state bit, and a run with holds gives bit-identical
+// outputs with and without the calls, for every law.
+TEST(OmegaFilter, NoteHoldWithTheFilterOffChangesNothing) {
+  for (const char* law : {"rc", "rc-literal", "smc", "hti"}) {
+    const vsv_controller_config_t c = cfg_of(law);
+    ASSERT_EQ(bits(c.omega_filter_gain), bits(1.0f)) << law;
+    vsv_controller_state_t a{}, b{};
+    ASSERT_EQ(vsv_controller_init(&c, &a, 0.05f), VSV_OK);
+    ASSERT_EQ(vsv_controller_set_demand(&c, &a, 0.0505f), VSV_OK);
+    b = a;
+    MotorPlant p{c.rc, c.tick_s, 1400.0f, 0.05f, 0.0f};
+    std::mt19937 g(11);
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    float u = 0.0f;
+    int held = 0;
+    for (int k = 0; k < 600; ++k) {
+      p.advance(u);
+      if (k % 50 >= 45) {  // 5 held ticks in every 50
+        const vsv_controller_state_t before = a;
+        ASSERT_EQ(vsv_controller_note_hold(&a), VSV_OK);
+        ASSERT_EQ(std::memcmp(&a, &before, sizeof a), 0) << law << " tick " << k;
+        ++held;
+        continue;
+      }
+      vsv_meas_t m = p.meas();
+      m.y_m += 5e-6f * n(g);
+      m.force_n += 30.0f * n(g);
+      m.omega_rad_s += 0.03f * n(g);
+      vsv_controller_out_t oa{}, ob{};
+      ASSERT_EQ(vsv_controller_step(&c, &a, &m, &oa), VSV_OK);
+      ASSERT_EQ(vsv_controller_step(&c, &b, &m, &ob), VSV_OK);
+      ASSERT_EQ(bits(oa.u_v), bits(ob.u_v)) << law << " tick " << k;
+      ASSERT_EQ(bits(oa.ydot_est_m_s), bits(ob.ydot_est_m_s)) << law << " tick " << k;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << law << " tick " << k;
+      u = oa.u_v;
+    }
+    EXPECT_EQ(held, 60) << law;
+    EXPECT_EQ(a.omega_f_started, 0u) << law;  // the block never ran
+  }
+}
+
+TEST(OmegaFilter, NoteHoldMisuseIsAnErrorAndRepeatsAreIdempotent) {
+  EXPECT_EQ(vsv_controller_note_hold(nullptr), VSV_E_NULL);
+  vsv_controller_state_t zero{};
+  const vsv_controller_state_t zero_copy = zero;
+  EXPECT_EQ(vsv_controller_note_hold(&zero), VSV_E_STATE);  // never initialised
+  EXPECT_EQ(std::memcmp(&zero, &zero_copy, sizeof zero), 0);
+  // a failed init leaves the state unusable for note_hold as for step
+  vsv_controller_config_t bad = cfg_of("rc");
+  bad.omega_filter_gain = 0.0f;
+  vsv_controller_state_t st{};
+  ASSERT_NE(vsv_controller_init(&bad, &st, 0.05f), VSV_OK);
+  EXPECT_EQ(vsv_controller_note_hold(&st), VSV_E_STATE);
+  // once or five times: the same state
+  vsv_controller_config_t c = cfg_of("rc");
+  c.omega_filter_gain = 0.3f;
+  ASSERT_EQ(vsv_controller_init(&c, &st, 0.05f), VSV_OK);
+  const vsv_meas_t m{0.05f, 1400.0f, 12.0f};
+  vsv_controller_out_t o{};
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(vsv_controller_step(&c, &st, &m, &o), VSV_OK);
+  vsv_controller_state_t once = st, many = st;
+  ASSERT_EQ(vsv_controller_note_hold(&once), VSV_OK);
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(vsv_controller_note_hold(&many), VSV_OK);
+  EXPECT_EQ(std::memcmp(&once, &many, sizeof once), 0);
 }
 
 // quiet.yaml is documented as "default + L = 0.3": it must stay that, or the figures of

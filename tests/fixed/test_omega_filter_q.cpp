@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -146,6 +147,188 @@ TEST(OmegaFilterQ, FaultTickHoldsTheFilter) {
   EXPECT_EQ(s.u_prev, 0);
 }
 
+
+// The hold (vsv_controller_q_note_hold, the twin of vsv_controller_note_hold): the float block
+// and the Q controller driven as in FollowsTheFloatBlockWithinItsRoundingBound, with holds of
+// k ticks (no step, note_hold on every held tick, the true speed moving on). The first tick
+// after a hold restarts both from the measurement, exactly (the same Q12.19 value in both),
+// and afterwards they stay within the same propagated rounding bound, restarted from 0.
+TEST(OmegaFilterQ, NoteHoldRestartsLikeTheFloatBlockAndStaysWithinTheBound) {
+  const float L = 0.3f;
+  const vsv_controller_config_t f = float_cfg("hti", L);
+  vsv_controller_q_config_t q{};
+  ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+  vsv_controller_state_t fs{};
+  ASSERT_EQ(vsv_controller_init(&f, &fs, 0.15f), VSV_OK);
+  vsv_controller_q_state_t qs{};
+  ASSERT_EQ(vsv_controller_q_init(&q, &qs, q_of(0.15f, VSV_QF_Y_M)), VSV_OK);
+  const vsv_rc_config_t& m = f.rc;
+  const double b = f.tick_s * m.Bm_nms_rad / m.Ja_kgm2;
+  const double au = f.tick_s * m.km_nm_v / m.Ja_kgm2;
+  const double ax = f.tick_s * m.pump_torque_coupling * m.kq_m3_rad /
+                    (0.5 * (m.S1_m2 + m.S2_m2)) / m.Ja_kgm2;
+  const double lsb = std::ldexp(1.0, -VSV_QF_OMEGA_RAD_S), g16 = std::ldexp(1.0, -16);
+  std::mt19937 g(77u);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  std::uniform_real_distribution<float> uu(-30.0f, 30.0f);
+  double bound = 0.0, worst = 0.0;
+  bool restart = true;  // the first tick after init, and after every hold
+  int holds = 0;
+  int k = 0;  // the tick (time), held ticks included
+  for (int i = 0; i < 6000; ++i, ++k) {  // i: accepted ticks
+    if (i % 400 == 399) {  // a hold of 1..10 ticks before this one
+      const int k_hold = 1 + (i / 400) % 10;
+      for (int j = 0; j < k_hold; ++j) {
+        ASSERT_EQ(vsv_controller_note_hold(&fs), VSV_OK);
+        ASSERT_EQ(vsv_controller_q_note_hold(&qs), VSV_OK);
+      }
+      EXPECT_EQ(qs.omega_f, INT32_MIN);
+      EXPECT_EQ(fs.omega_f_started, 0u);
+      k += k_hold;
+      restart = true;
+      ++holds;
+    }
+    const double w_true = 300.0 * std::sin(1e-3 * k);
+    const int32_t wq = q_of(static_cast<float>(w_true) + 0.03f * n(g), VSV_QF_OMEGA_RAD_S);
+    const int32_t xq = q_of(1400.0f + 300.0f * n(g), VSV_QF_FORCE_N);
+    const int32_t uq = q_of(uu(g), VSV_QF_VOLT_V);
+    const float w = static_cast<float>(qf(wq, VSV_QF_OMEGA_RAD_S));
+    const float x2 = static_cast<float>(qf(xq, VSV_QF_FORCE_N));
+    const float u = static_cast<float>(qf(uq, VSV_QF_VOLT_V));
+    fs.u_prev_v = (k == 0) ? 0.0f : u;
+    qs.u_prev = (k == 0) ? 0 : uq;
+    const double wf_prev = fs.omega_f_rad_s;
+    const float wf = vsv_controller_omega_prefilter(&f, &fs, w, x2);
+    vsv_meas_q_t mq{q_of(0.15f, VSV_QF_Y_M), xq, wq};
+    vsv_controller_q_out_t o{};
+    ASSERT_EQ(vsv_controller_q_step(&q, &qs, &mq, &o), VSV_OK);
+    ASSERT_EQ(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
+    const double wfq = qf(qs.omega_f, VSV_QF_OMEGA_RAD_S);
+    if (restart) {
+      // both re-seeded from the measurement: exactly the same value, no error to carry
+      ASSERT_EQ(qs.omega_f, wq) << "tick " << k;
+      ASSERT_EQ(wf, w) << "tick " << k;
+      bound = 0.0;
+      restart = false;
+    } else {
+      const double mag = std::fabs(wf_prev) + std::fabs(w) + std::fabs(au * u) + std::fabs(ax * x2);
+      const double d = 4.0 * 0.5 * lsb +
+                       g16 * (std::fabs(b * wf_prev) + std::fabs(au * u) + std::fabs(ax * x2) +
+                              L * std::fabs(w - wf)) +
+                       16.0 * std::ldexp(mag, -24);
+      bound = (1.0 - L) * (1.0 + b) * bound + d;
+    }
+    const double e = std::fabs(wfq - wf);
+    worst = std::fmax(worst, e);
+    ASSERT_LE(e, bound + 1e-12) << "tick " << k;
+  }
+  EXPECT_EQ(holds, 15);
+  EXPECT_LT(worst, 1e-3);
+  std::printf("%d holds: |w_f(Q) - w_f(float)| max %.3g rad/s\n", holds, worst);
+}
+
+// The Q restart changes what the controller sees: closed through a plant with the design motor
+// model (rc law, a demand step: the motor speed ramps), held for k ticks with and without
+// note_hold. With it the first tick after the hold takes omega_f = omega; without it omega_f
+// lags, by (1 - L) k T w' as the float controller (tests/firmware/test_omega_filter.cpp).
+TEST(OmegaFilterQ, NoteHoldRestartsFromTheMeasurementInTheClosedLoop) {
+  const float L = 0.3f;
+  const vsv_controller_config_t f = float_cfg("rc", L);
+  vsv_controller_q_config_t q{};
+  ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+  const vsv_rc_config_t& m = f.rc;
+  const double T = f.tick_s, s_bar = 0.5 * (m.S1_m2 + m.S2_m2), x2 = 1400.0;
+  for (int k_hold : {1, 3, 10}) {
+    vsv_controller_q_state_t st{};
+    ASSERT_EQ(vsv_controller_q_init(&q, &st, q_of(0.05f, VSV_QF_Y_M)), VSV_OK);
+    ASSERT_EQ(vsv_controller_q_set_demand(&q, &st, q_of(0.0505f, VSV_QF_Y_M)), VSV_OK);
+    double y = 0.05, w = 0.0;
+    auto advance = [&](int32_t u_q) {
+      const double u = qf(u_q, VSV_QF_VOLT_V);
+      w += T * (m.km_nm_v * u - m.Bm_nms_rad * w - m.pump_torque_coupling * m.kq_m3_rad * x2 / s_bar) /
+           m.Ja_kgm2;
+      y += T * (m.kq_m3_rad / s_bar) * w;
+    };
+    auto meas = [&]() {
+      return vsv_meas_q_t{q_of(static_cast<float>(y), VSV_QF_Y_M),
+                          q_of(static_cast<float>(x2), VSV_QF_FORCE_N),
+                          q_of(static_cast<float>(w), VSV_QF_OMEGA_RAD_S)};
+    };
+    vsv_controller_q_out_t o{};
+    for (int k = 0; k < 40; ++k) {
+      const vsv_meas_q_t mk = meas();
+      ASSERT_EQ(vsv_controller_q_step(&q, &st, &mk, &o), VSV_OK);
+      advance(o.u);
+    }
+    const int32_t u_held = o.u;
+    const double w_before = w;
+    vsv_controller_q_state_t with = st, without = st;
+    for (int k = 0; k < k_hold; ++k) {
+      ASSERT_EQ(vsv_controller_q_note_hold(&with), VSV_OK);
+      advance(u_held);
+    }
+    vsv_controller_q_state_t expect = st;
+    expect.omega_f = INT32_MIN;  // init's "not started": the only change
+    EXPECT_EQ(std::memcmp(&with, &expect, sizeof expect), 0) << "k " << k_hold;
+    const vsv_meas_q_t mk = meas();
+    vsv_controller_q_out_t o_with{}, o_without{};
+    ASSERT_EQ(vsv_controller_q_step(&q, &with, &mk, &o_with), VSV_OK);
+    ASSERT_EQ(vsv_controller_q_step(&q, &without, &mk, &o_without), VSV_OK);
+    EXPECT_EQ(with.omega_f, mk.omega) << "k " << k_hold;  // re-seeded
+    const double lag = qf(mk.omega - without.omega_f, VSV_QF_OMEGA_RAD_S);
+    const double w_dot = (w - w_before) / (k_hold * T);
+    const double lag_expected = (1.0 - L) * k_hold * T * w_dot;
+    std::printf("Q k %d: lag without the restart %.4g rad/s ((1-L) k T w' %.4g)\n", k_hold, lag,
+                lag_expected);
+    EXPECT_NE(with.omega_f, without.omega_f) << "k " << k_hold;
+    // the Q rounding (a few LSB of Q12.19 per tick, 2e-6 rad/s) is far below the lag
+    EXPECT_NEAR(lag, lag_expected, 0.2 * std::fabs(lag_expected)) << "k " << k_hold;
+  }
+}
+
+// Filter off (omega_filter_l = 0): note_hold changes no state bit, the outputs with and without
+// the calls are identical; misuse is an error that leaves the state alone.
+TEST(OmegaFilterQ, NoteHoldWithTheFilterOffChangesNothingAndMisuseIsAnError) {
+  for (const char* law : {"rc", "smc", "hti"}) {
+    const vsv_controller_config_t f = float_cfg(law, 1.0f);
+    vsv_controller_q_config_t q{};
+    ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+    ASSERT_EQ(q.omega_filter_l, 0);
+    vsv_controller_q_state_t a{}, b{};
+    const int32_t y0 = q_of(0.15f, VSV_QF_Y_M);
+    ASSERT_EQ(vsv_controller_q_init(&q, &a, y0), VSV_OK);
+    ASSERT_EQ(vsv_controller_q_set_demand(&q, &a, q_of(0.1505f, VSV_QF_Y_M)), VSV_OK);
+    b = a;
+    std::mt19937 g(21u);
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    for (int k = 0; k < 400; ++k) {
+      if (k % 40 >= 36) {
+        const vsv_controller_q_state_t before = a;
+        ASSERT_EQ(vsv_controller_q_note_hold(&a), VSV_OK);
+        ASSERT_EQ(std::memcmp(&a, &before, sizeof a), 0) << law << " tick " << k;
+        continue;
+      }
+      vsv_meas_q_t mq{q_of(0.15f + 5e-6f * n(g), VSV_QF_Y_M),
+                      q_of(1400.0f + 30.0f * n(g), VSV_QF_FORCE_N),
+                      q_of(0.03f * n(g), VSV_QF_OMEGA_RAD_S)};
+      vsv_controller_q_out_t oa{}, ob{};
+      ASSERT_EQ(vsv_controller_q_step(&q, &a, &mq, &oa), VSV_OK);
+      ASSERT_EQ(vsv_controller_q_step(&q, &b, &mq, &ob), VSV_OK);
+      ASSERT_EQ(std::memcmp(&oa, &ob, sizeof oa), 0) << law << " tick " << k;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << law << " tick " << k;
+    }
+  }
+  EXPECT_EQ(vsv_controller_q_note_hold(nullptr), VSV_E_NULL);
+  vsv_controller_q_state_t zero{};
+  const vsv_controller_q_state_t zero_copy = zero;
+  EXPECT_EQ(vsv_controller_q_note_hold(&zero), VSV_E_STATE);
+  EXPECT_EQ(std::memcmp(&zero, &zero_copy, sizeof zero), 0);
+  // a failed init leaves the state unusable, as for step
+  vsv_controller_q_config_t bad{};
+  vsv_controller_q_state_t st{};
+  ASSERT_NE(vsv_controller_q_init(&bad, &st, 0), VSV_OK);
+  EXPECT_EQ(vsv_controller_q_note_hold(&st), VSV_E_STATE);
+}
 
 // A Q table that did not come from the converter: init refuses prefilter gains that would make
 // the filter diverge (L >= 1, T Bm/Ja >= 1) or that have the wrong sign, naming the field.

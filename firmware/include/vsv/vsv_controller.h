@@ -31,10 +31,11 @@
  *     tick's force, S = (S1 + S2)/2), w_f = w_pred + L (w_meas - w_pred); the first accepted
  *     tick sets w_f = w_meas. Every later block (estimator and law) sees w_f instead of
  *     omega_rad_s. A rejected tick (step 1) holds w_f. L = 1 skips the block (one branch):
- *     bit-identical to the controller without it. The prediction spans one tick: a caller
- *     that skips k ticks (the node holding the command, vsv_node.h) makes the next tick
- *     predict one tick of motion where k + 1 happened; the error, about (1 - L) k T w', then
- *     decays by (1 - L) per tick (a few ticks at L = 0.3) — a known limit, not compensated.
+ *     bit-identical to the controller without it. The prediction spans one tick, so a
+ *     caller that skips ticks (the node holding the command, vsv_node.h) calls
+ *     vsv_controller_note_hold() on every skipped tick: the next accepted tick then restarts
+ *     the filter (w_f = w_meas, as the first tick after init) instead of predicting one tick
+ *     of motion where k + 1 happened.
  *  2. the velocity estimator (vsv_vel_est.h) gives ydot_est_m_s (fed to every law);
  *  3. the reference sample of this tick (vsv_ref.h);
  *  4. the law (vsv_rc.h, vsv_smc.h, vsv_hti.h) gives u_unsat_v;
@@ -106,7 +107,8 @@ typedef struct {
                                   in both configs, checked by init), else 0 */
   float omega_f_rad_s;       /**< prefiltered motor speed of the last accepted tick [rad/s]
                                   (unused when omega_filter_gain = 1) */
-  uint32_t omega_f_started;  /**< 0 until the first accepted tick sets omega_f = omega_meas */
+  uint32_t omega_f_started;  /**< 0 until the first accepted tick sets omega_f = omega_meas;
+                                  0 again after vsv_controller_note_hold() (restart) */
   uint32_t magic;
 } vsv_controller_state_t;
 
@@ -138,6 +140,22 @@ int32_t vsv_controller_set_demand(const vsv_controller_config_t *cfg, vsv_contro
  *  error. */
 int32_t vsv_controller_step(const vsv_controller_config_t *cfg, vsv_controller_state_t *st,
                             const vsv_meas_t *meas, vsv_controller_out_t *out);
+
+/** The caller skipped this tick: it did not call step() (the node holding its last command
+ *  for want of a sensor set). Call it once per skipped tick, in the tick's place. It restarts
+ *  the motor-speed prefilter (step 1a): the next accepted tick sets w_f = omega_meas, exactly
+ *  as the first accepted tick after init, because the filter's one-tick prediction cannot
+ *  span the gap (it would lag by about (1 - L) k T w' after k skipped ticks). Nothing else
+ *  changes: the reference, the estimator and the law are not advanced (as without the call),
+ *  u_prev stays the last output (the voltage the node keeps applying). With
+ *  omega_filter_gain = 1 the
+ *  filter is off and the call changes no state bit (the next step is bit-identical to one
+ *  without the call). Calling it several times in a row is the same as once.
+ *  Cost: O(1), two checks and one store; no config needed. Re-entrant on distinct states,
+ *  not thread-safe on one state (do not call it concurrently with step() on st).
+ *  Returns VSV_OK, VSV_E_NULL (st NULL) or VSV_E_STATE (st not initialised); state unchanged
+ *  on an error. */
+int32_t vsv_controller_note_hold(vsv_controller_state_t *st);
 
 /** Analysis only (ideal-velocity comparison): as step(), but the law uses ydot_true_m_s
  *  instead of the estimate (the estimator still runs and is reported). Not for the node. */

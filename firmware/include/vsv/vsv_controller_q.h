@@ -27,6 +27,8 @@
  *     Q12.19 each, gain mantissa relative error <= 2^-16); every add/sub SATURATES (vsv_q_add/
  *     vsv_q_sub, INT32 range; |omega| <= omega_max keeps it far from the ends). The estimator
  *     and the law then see w_f. A rejected tick holds omega_f; u_prev is 0 after a fault;
+ *     after vsv_controller_q_note_hold() (a skipped tick) the next accepted tick restarts
+ *     the filter (w_f = omega, as the first tick), as vsv_controller_note_hold();
  *  2. the velocity estimator (vsv_vel_est_q.h); a saturated estimate ->
  *     VSV_STATUS_FAULT_INTERNAL and 0 V (the float twin's non-finite check);
  *  3.-4. the law (vsv_rc_q.h, vsv_smc_q.h, vsv_hti_q.h), Q14.17 V; a law that saturated its
@@ -90,7 +92,8 @@ typedef struct {
   uint32_t ticks;
   int32_t u_prev;            /**< previous output, Q14.17 V */
   int32_t omega_f;           /**< prefiltered omega of the last accepted tick, Q12.19 rad/s;
-                                  INT32_MIN until the first one (and while the filter is off) */
+                                  INT32_MIN until the first one, again after
+                                  vsv_controller_q_note_hold(), and while the filter is off */
   uint32_t magic;
 } vsv_controller_q_state_t;
 
@@ -108,6 +111,14 @@ int32_t vsv_controller_q_set_demand(const vsv_controller_q_config_t *cfg,
                                     vsv_controller_q_state_t *st, int32_t demand);
 int32_t vsv_controller_q_step(const vsv_controller_q_config_t *cfg, vsv_controller_q_state_t *st,
                               const vsv_meas_q_t *meas, vsv_controller_q_out_t *out);
+/** The twin of vsv_controller_note_hold() (see there): the caller skipped this tick (did not
+ *  call step()); call it once per skipped tick. The next accepted tick restarts the prefilter
+ *  (omega_f = omega, the first tick's rule: omega_f is set back to INT32_MIN, init's "not
+ *  started" value; no extra state). Filter off (omega_filter_l = 0): no state bit changes.
+ *  Idempotent. Cost: O(1), two checks and one store. Re-entrant on distinct states, not
+ *  thread-safe on one. Returns VSV_OK, VSV_E_NULL or VSV_E_STATE (state unchanged on an
+ *  error). */
+int32_t vsv_controller_q_note_hold(vsv_controller_q_state_t *st);
 
 #ifdef __cplusplus
 }

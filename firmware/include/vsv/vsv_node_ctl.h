@@ -66,6 +66,11 @@ static inline int32_t vsv_node_ctl_step(const vsv_node_ctl_config_t *c, vsv_node
                                         const vsv_node_ctl_meas_t *m, vsv_node_ctl_out_t *o) {
   return vsv_controller_q_step(c, s, m, o);
 }
+/** A held tick (the node did not call step): the next step restarts the prefilter
+ *  (vsv_controller_q_note_hold). */
+static inline int32_t vsv_node_ctl_note_hold(vsv_node_ctl_state_t *s) {
+  return vsv_controller_q_note_hold(s);
+}
 static inline vsv_node_volt_t vsv_node_ctl_u(const vsv_node_ctl_out_t *o) { return o->u; }
 /** Lowest admissible position (vsv_node_init validates the controller at it). */
 static inline vsv_node_pos_t vsv_node_ctl_y_min(const vsv_node_ctl_config_t *c) {
@@ -120,6 +125,11 @@ static inline int32_t vsv_node_ctl_set_demand(const vsv_node_ctl_config_t *c,
 static inline int32_t vsv_node_ctl_step(const vsv_node_ctl_config_t *c, vsv_node_ctl_state_t *s,
                                         const vsv_node_ctl_meas_t *m, vsv_node_ctl_out_t *o) {
   return vsv_controller_step(c, s, m, o);
+}
+/** A held tick (the node did not call step): the next step restarts the prefilter
+ *  (vsv_controller_note_hold). */
+static inline int32_t vsv_node_ctl_note_hold(vsv_node_ctl_state_t *s) {
+  return vsv_controller_note_hold(s);
 }
 static inline vsv_node_volt_t vsv_node_ctl_u(const vsv_node_ctl_out_t *o) { return o->u_v; }
 static inline vsv_node_pos_t vsv_node_ctl_y_min(const vsv_node_ctl_config_t *c) {
