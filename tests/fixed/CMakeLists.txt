@@ -62,3 +62,17 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_omega_filter_q.cpp" AND TARGET vsv_c
                 LIBS vsv_law_q_convert vsv_law_q vsv_law vsv_controller_config)
   vsv_host_flags(vsv_fixed_omega_filter)
 endif()
+
+# --- the reference plan (set_demand, step) bit for bit against a frozen copy of the
+#     implementation before the M0+ cost work (ref_q_plan_frozen.c); the project's config
+#     comes through the config builder.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_ref_q_plan_identity.cpp" AND TARGET vsv_controller_config
+   AND TARGET vsv_law_q_convert)
+  add_library(vsv_ref_q_frozen STATIC ref_q_plan_frozen.c)
+  target_link_libraries(vsv_ref_q_frozen PUBLIC vsv_law_q)
+  target_include_directories(vsv_ref_q_frozen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  vsv_firmware_flags(vsv_ref_q_frozen)
+  vsv_add_gtest(vsv_fixed_ref_q_identity LABEL firmware SOURCES test_ref_q_plan_identity.cpp
+                LIBS vsv_ref_q_frozen vsv_law_q_convert vsv_law_q vsv_controller_config)
+  vsv_host_flags(vsv_fixed_ref_q_identity)
+endif()
