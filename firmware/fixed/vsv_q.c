@@ -102,15 +102,35 @@ int32_t vsv_q_sin_hpi(int32_t x_q31) {
   return (x_q31 < 0) ? -r : r;
 }
 
-static uint32_t bitlen_u64(uint64_t x) {
-  uint32_t n = 0u;
-  uint32_t i;
-  for (i = 0u; i < 64u; i++) { /* bounded */
-    if (x == 0u) break;
-    x >>= 1;
-    n++;
+uint32_t vsv_q_bitlen_u64(uint64_t x) {
+  /* binary search on 32-bit words: 6 compares, no loop, no 64-bit shift (Cortex-M0+ has no
+   * CLZ instruction, and __builtin_clzll would call libgcc's __clzdi2) */
+  uint32_t w = (uint32_t)(x >> 32), n = 32u;
+  if (w == 0u) {
+    w = (uint32_t)x;
+    n = 0u;
   }
-  return n;
+  if (w >= 0x10000u) {
+    w >>= 16;
+    n += 16u;
+  }
+  if (w >= 0x100u) {
+    w >>= 8;
+    n += 8u;
+  }
+  if (w >= 0x10u) {
+    w >>= 4;
+    n += 4u;
+  }
+  if (w >= 0x4u) {
+    w >>= 2;
+    n += 2u;
+  }
+  if (w >= 0x2u) {
+    w >>= 1;
+    n += 1u;
+  }
+  return n + w; /* w is now 0 (x == 0) or 1 */
 }
 
 vsv_q_gain_t vsv_q_gain_norm(int64_t m, int32_t shift) {
@@ -126,7 +146,7 @@ vsv_q_gain_t vsv_q_gain_norm(int64_t m, int32_t shift) {
   }
   /* |m| <= 2^63 fits in uint64 */
   mag = neg ? (uint64_t)0 - (uint64_t)m : (uint64_t)m;
-  len = bitlen_u64(mag);
+  len = vsv_q_bitlen_u64(mag);
   if (len > 31u) { /* drop (len - 31) bits with rounding */
     uint32_t d = len - 31u;
     mag = (mag + ((uint64_t)1 << (d - 1u))) >> d;
@@ -232,10 +252,16 @@ vsv_q_gain_t vsv_q_gain_retarget(vsv_q_gain_t g, int32_t f_in, int32_t f_out) {
 }
 
 uint32_t vsv_q_isqrt64(uint64_t x) {
+  /* Bit-by-bit over bit = 4^(31 - i). The leading passes with bit > x change nothing (res
+   * stays 0, x >= res + bit is false), so the loop starts at the first pass with bit <= x:
+   * with 2^(len-1) <= x < 2^len that is i0 = (64 - len) / 2 (integer division: 62 - 2 i0 is
+   * len - 1 or len - 2, and 62 - 2 (i0 - 1) >= len); x == 0: no pass. Same result as all 32
+   * passes, ceil(len / 2) of them. */
+  const uint32_t len = vsv_q_bitlen_u64(x);
+  uint32_t i = (len == 0u) ? 32u : (64u - len) / 2u;
   uint64_t res = 0u;
-  uint64_t bit = (uint64_t)1 << 62;
-  uint32_t i;
-  for (i = 0u; i < 32u; i++) {
+  uint64_t bit = (i < 32u) ? (uint64_t)1 << (62u - 2u * i) : 0u;
+  for (; i < 32u; i++) {
     if (x >= res + bit) {
       x -= res + bit;
       res = (res >> 1) + bit;

@@ -130,3 +130,59 @@ TEST(QPrimitives, Udiv64MatchesNativeDivision) {
   EXPECT_EQ(vsv_q_udiv64_u32(123u, 0u, &r), 0u);  // d == 0: defined, 0
   EXPECT_EQ(r, 0u);
 }
+
+// vsv_q_bitlen_u64 (binary search in 32-bit words: the gain normalisation and the reference
+// plan's block exponents) against the definition, counted bit by bit: 0, every 2^k - 1, 2^k,
+// 2^k + 1 and random values of every length.
+TEST(QPrimitives, BitlenMatchesBitByBitCount) {
+  auto naive = [](uint64_t x) {
+    uint32_t n = 0u;
+    while (x != 0u) {
+      x >>= 1;
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(vsv_q_bitlen_u64(0u), 0u);
+  EXPECT_EQ(vsv_q_bitlen_u64(~0ull), 64u);
+  for (uint32_t k = 0; k < 64; ++k) {
+    const uint64_t p = 1ull << k;
+    EXPECT_EQ(vsv_q_bitlen_u64(p), k + 1u) << "2^" << k;
+    EXPECT_EQ(vsv_q_bitlen_u64(p - 1u), naive(p - 1u)) << "2^" << k << " - 1";
+    EXPECT_EQ(vsv_q_bitlen_u64(p + 1u), naive(p + 1u)) << "2^" << k << " + 1";
+  }
+  uint64_t s = 0x2545F4914F6CDD1Dull;
+  for (int i = 0; i < 200000; ++i) {
+    s ^= s >> 12;
+    s ^= s << 25;
+    s ^= s >> 27;
+    const uint64_t x = (s * 0x9E3779B97F4A7C15ull) >> (i % 64);
+    ASSERT_EQ(vsv_q_bitlen_u64(x), naive(x)) << x;
+  }
+}
+
+// vsv_q_isqrt64 starts at the first pass that can set a bit (ceil(bitlen / 2) passes): exact
+// floor(sqrt) at the edges of every bit length and around perfect squares.
+TEST(QPrimitives, Isqrt64ExactAtBitLengthAndSquareEdges) {
+  auto check = [](uint64_t x) {
+    const uint64_t r = vsv_q_isqrt64(x);
+    ASSERT_LE(r * r, x) << x;
+    if (r < 0xFFFFFFFFull) {
+      ASSERT_GT((r + 1u) * (r + 1u), x) << x;
+    }
+  };
+  for (uint32_t k = 0; k < 64; ++k) {
+    const uint64_t p = 1ull << k;
+    check(p - 1u);
+    check(p);
+    check(p + 1u);
+  }
+  check(~0ull);
+  for (uint64_t r = 1; r < 0x100000000ull; r = r * 3 + 1) {
+    check(r * r - 1u);
+    check(r * r);
+    check(r * r + 1u);  // r < 2^32 - 1: r^2 + 1 < 2^64
+  }
+  EXPECT_EQ(vsv_q_isqrt64(0u), 0u);
+  EXPECT_EQ(vsv_q_isqrt64(~0ull), 0xFFFFFFFFu);
+}
