@@ -77,6 +77,17 @@ int32_t vsv_ref_q_peek(const vsv_ref_q_config_t *cfg, const vsv_ref_q_state_t *s
                        vsv_ref_q_sample_t *out) {
   if (cfg == NULL || st == NULL || out == NULL) return VSV_E_NULL;
   if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
+  if (st->tau == 0 && st->k < st->n) {
+    /* a plan's first tick (on the node: the tick of its set_demand): at tau = 0 every Horner
+     * step of ref_q_eval is p_i + round(p 0 / 2^s) = p_i + 0 = p_i exactly, so the sample is
+     * the constant terms; the same result without the 26 multiplies. (Here, not in
+     * ref_q_eval: a branch there costs the ordinary tick two spills per Horner step.) */
+    out->yd = st->c0;
+    out->yd_dot = vsv_q_gain_apply(st->inv_t1, st->p1[0]);
+    out->yd_ddot = vsv_q_gain_apply(st->inv_t2, st->p2[0]);
+    out->yd_dddot = vsv_q_gain_apply(st->inv_t3, st->p3[0]);
+    return VSV_OK;
+  }
   ref_q_eval(st, out);
   return VSV_OK;
 }
@@ -99,18 +110,7 @@ int32_t vsv_ref_q_step(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
   return VSV_OK;
 }
 
-/* round(x / d) for d in {2, 6}, ties away from zero; |x| < 2^45 here, no overflow. The
- * magnitude is divided in 32-bit operations (vsv_q_udiv64_u32): no 64-bit libgcc division. */
-static int64_t div_round(int64_t x, uint32_t d) {
-  const uint64_t m = (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
-  const uint64_t q = (d == 2u) ? (m + 1u) >> 1 : vsv_q_udiv64_u32(m + (uint64_t)(d >> 1), d, NULL);
-  return (x < 0) ? -(int64_t)q : (int64_t)q;
-}
-
-static uint32_t umax3(uint32_t a, uint32_t b, uint32_t c) {
-  uint32_t m = (a > b) ? a : b;
-  return (m > c) ? m : c;
-}
+static uint64_t mag64(int64_t x) { return (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x; }
 
 /* (x * g) in Q(f_out) from x in Q(f_in), as a 64-bit value (no 32-bit saturation), for the plan
  * arithmetic. |result| is saturated at 2^46 (far beyond any admissible plan: +-32768 m in Q31)
@@ -123,66 +123,105 @@ static int64_t plan_apply(vsv_q_gain_t g, int32_t x, int32_t f_in, int32_t f_out
   if (s > 0) {
     p = (p + ((int64_t)1 << (s - 1))) >> s;
   } else if (s < 0) {
-    int32_t i;
-    for (i = 0; i < -s; i++) { /* bounded by 62 */
-      if (p > PLAN_LIM || p < -PLAN_LIM) break;
-      p *= 2;
-    }
+    /* p 2^u, u = -s <= 14 (shift >= 0, f_in >= 17, f_out = 31), saturated at +-PLAN_LIM: it
+     * fits iff |p| <= PLAN_LIM / 2^u = 2^(46 - u) (a power of two: exact). The same value as
+     * doubling p until it passes PLAN_LIM and clamping, without the loop. */
+    const uint32_t u = (uint32_t)-s;
+    const uint64_t m = mag64(p);
+    if (m > ((uint64_t)PLAN_LIM >> u)) return (p < 0) ? -PLAN_LIM : PLAN_LIM;
+    p = (p < 0) ? -(int64_t)(m << u) : (int64_t)(m << u);
   }
   if (p > PLAN_LIM) p = PLAN_LIM;
   if (p < -PLAN_LIM) p = -PLAN_LIM;
   return p;
 }
 
-static uint64_t mag64(int64_t x) { return (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x; }
-
-/* Block exponent of a coefficient array: the smallest b >= 0 with sum |a_i| < 2^(31 + b) in
- * Q31, so that every Horner partial sum fits an int32 in Q(31 - b). */
-static uint32_t block_exp(const int64_t *a, int32_t n) {
-  uint64_t sum = 0u;
-  uint32_t b = 0u;
-  int32_t i;
-  for (i = 0; i < n; i++) sum += mag64(a[i]);
-  while (b < 31u && (sum >> (31u + b)) != 0u) b++; /* bounded */
-  return b;
+/* x k, exact, for 0 <= k < 2^16 and |x k| < 2^63, in 32-bit words (a 64-bit multiply is an
+ * __aeabi_lmul call on the M0+): x = h 2^32 + l (h signed, l unsigned), l k = m 2^16 + a with
+ * a = (l mod 2^16) k and m = (l div 2^16) k, both < 2^32; x k = (h k + m div 2^16 + carry)
+ * 2^32 + (a + m 2^16) mod 2^32. The high word is formed modulo 2^32; the true product fits in
+ * 64 bits, so the result is exact. */
+static int64_t mul_k(int64_t x, uint32_t k) {
+  const uint32_t l = (uint32_t)x;
+  const uint32_t h = (uint32_t)(x >> 32); /* arithmetic shift: the signed high word */
+  const uint32_t a = (l & 0xFFFFu) * k;
+  const uint32_t m = (l >> 16) * k;
+  const uint32_t lo = a + (m << 16);
+  const uint32_t hi = h * k + (m >> 16) + ((lo < a) ? 1u : 0u);
+  return (int64_t)(((uint64_t)hi << 32) | lo); /* modulo conversion (GCC/Clang), as vsv_q.h */
 }
 
-/* Derivative j of the plan polynomial (j = 0..3): coefficient i (i = 0..n-1) is
- * f(i) c[i + j] with f the falling factorial (i + j)! / i! (c[0] = 0 for j = 0 is included as
- * coefficient 0, the caller overwrites it). Block exponent and the stored words, without a
- * second 64-bit array (smaller stack frame of set_demand). */
-static inline int64_t deriv_coef(const int64_t *c, int32_t j, int32_t i) {
-  int32_t f = 1; /* <= 7 * 8 * 9 */
-  int32_t t;
-  for (t = 1; t <= j; t++) f *= i + t; /* bounded: j <= 3 */
-  return (int64_t)f * c[i + j];
-}
-
-/* block_exp of the n coefficients of derivative j (deriv_coef) */
-static uint32_t block_exp_d(const int64_t *c, int32_t j, int32_t n) {
-  uint64_t sum = 0u;
-  uint32_t b = 0u;
-  int32_t i;
-  for (i = 0; i < n; i++) sum += mag64(deriv_coef(c, j, i));
-  while (b < 31u && (sum >> (31u + b)) != 0u) b++; /* bounded */
-  return b;
-}
-
-/* round(a / 2^b) saturated to int32 */
+/* round(a / 2^b) saturated to int32, b in [0, 31], in 32-bit words (a variable 64-bit shift is
+ * an __aeabi_lasr call on the M0+): a = h 2^32 + l, plus 2^(b-1) with the carry into h, then
+ * the word pair shifted right by b. The result fits iff its high word is the sign extension
+ * of its low word; else it saturates with the sign of the high word. */
 static int32_t to_block(int64_t a, uint32_t b) {
-  if (b > 0u) a = (a + ((int64_t)1 << (b - 1u))) >> b;
-  return vsv_q_sat64(a);
+  uint32_t l = (uint32_t)a;
+  int32_t h = (int32_t)(a >> 32); /* arithmetic shift: the signed high word */
+  if (b > 0u) {
+    const uint32_t t = l + (1u << (b - 1u));
+    h += (t < l) ? 1 : 0; /* |a| < 2^61: h + 1 cannot overflow */
+    l = (t >> b) | ((uint32_t)h << (32u - b));
+    h >>= b;
+  }
+  if (h != ((int32_t)l >> 31)) return (h < 0) ? INT32_MIN : INT32_MAX;
+  return (int32_t)l;
+}
+
+/* Block format of the n coefficients a[] (64-bit, Q31): the smallest b in [0, 31] with
+ * sum |a_i| < 2^(31 + b), so that every Horner partial sum fits an int32 in Q(31 - b); that is
+ * b = bitlen(sum) - 31, clipped to [0, 31]. Stores round(a_i / 2^b) (saturated) in dst[] and
+ * returns b. |a_i| < 2^61 (set_demand), n <= 7: the sum (< 2^64) cannot overflow. */
+static uint32_t store_block(int32_t *dst, const int64_t *a, uint32_t n) {
+  uint64_t sum = 0u;
+  uint32_t i, len, b;
+  for (i = 0u; i < n; i++) sum += mag64(a[i]);
+  len = vsv_q_bitlen_u64(sum);
+  b = (len <= 31u) ? 0u : (len - 31u > 31u) ? 31u : len - 31u;
+  for (i = 0u; i < n; i++) dst[i] = to_block(a[i], b);
+  return b;
+}
+
+/* One derivative of the plan polynomial, in place: c_i <- (i - j + 1) c_i for i = j..7.
+ * Applied for j = 1, 2, 3 in turn, c_i becomes i! / (i - j)! c_i, the coefficient of
+ * tau^(i - j) of derivative j (the factor is 1 at i = j). The products are exact: |c_i| < 2^53
+ * (set_demand) times at most 7 6 5 = 210 is < 2^61. */
+static void derive(int64_t *c, int32_t j) {
+  int32_t i;
+  for (i = j + 1; i < 8; i++) c[i] = mul_k(c[i], (uint32_t)(i - j + 1));
+}
+
+#if defined(__GNUC__)
+#define REF_Q_NOINLINE __attribute__((noinline))
+#else
+#define REF_Q_NOINLINE
+#endif
+/* Coefficients c4..c7 from the end conditions p(1) = demand and zero first, second and third
+ * derivatives at tau = 1. The float generator's inverse of the 4x4 system,
+ *   c4 = 35d - 15e1 + 2.5e2 - e3/6,  c5 = -84d + 39e1 - 7e2 + e3/2,
+ *   c6 = 70d - 34e1 + 6.5e2 - e3/2,  c7 = -20d + 10e1 - 2e2 + e3/6,
+ * with d = dy - (c1 + c2 + c3), e1 = -(c1 + 2c2 + 3c3), e2 = -(2c2 + 6c3), e3 = -6c3, has
+ * INTEGER coefficients in dy = demand - yd and c1..c3 once they are substituted (below), so the
+ * plan is exact in 64 bits without a division or a rounding (the former 64-bit numerators of
+ * the /6 and /2 were always exact multiples). In: c[0] = dy (|dy| < 2^32), c[1..3]
+ * (|c_i| <= 2^46); out: c[4..7], |c_i| < 84 2^32 + 71 2^46 < 2^53, no overflow. Out of line:
+ * inlined, its 64-bit temporaries would enlarge set_demand's frame (the image's worst stack
+ * path). */
+static REF_Q_NOINLINE void end_coefs(int64_t *c) {
+  c[4] = mul_k(c[0], 35u) - mul_k(c[1], 20u) - mul_k(c[2], 10u) - 4 * c[3];
+  c[5] = mul_k(c[1], 45u) + mul_k(c[2], 20u) + mul_k(c[3], 6u) - mul_k(c[0], 84u);
+  c[6] = mul_k(c[0], 70u) - mul_k(c[1], 36u) - mul_k(c[2], 15u) - 4 * c[3];
+  c[7] = mul_k(c[1], 10u) + 4 * c[2] + c[3] - mul_k(c[0], 20u);
 }
 
 int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st,
                              int32_t demand) {
   vsv_ref_q_sample_t s;
   int32_t dist, nv_q;
-  int64_t c[8], d64, e1, e2, e3;
-  uint32_t n_v, n_a, n, r, b;
+  int64_t c[8];
+  uint32_t n_v, n, r, b;
   uint64_t x;
   vsv_q_gain_t T1, T2, T3;
-  int32_t i;
   if (cfg == NULL || st == NULL) return VSV_E_NULL;
   if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
   if (demand < cfg->y_min || demand > cfg->y_max) return VSV_E_RANGE;
@@ -191,13 +230,19 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   /* speed limit: ceil(dist * 2.1875 / (v_max tick)) */
   nv_q = vsv_q_gain_apply(cfg->kv, dist); /* ticks, Q24.7, >= 0 */
   n_v = ((uint32_t)nv_q + ((1u << QF_NV) - 1u)) >> QF_NV;
-  /* acceleration limit: ceil(sqrt(dist * 7.5132 / a_max) / tick) */
+  n = (cfg->n_rise > n_v) ? cfg->n_rise : n_v;
+  /* acceleration limit: n_a = ceil(r / 2^8), r = ceil(sqrt(x)) ticks in Q8,
+   * x = dist * 7.5132 / (a_max tick^2) */
   x = (uint64_t)dist * (uint64_t)cfg->ka.k; /* both >= 0, < 2^62 */
   if (cfg->ka.shift > 0u) x = (x + ((uint64_t)1 << (cfg->ka.shift - 1u))) >> cfg->ka.shift;
-  r = vsv_q_isqrt64(x); /* ticks, Q8 */
-  if ((uint64_t)r * (uint64_t)r < x) r += 1u;
-  n_a = (r + ((1u << (QF_NA2 / 2)) - 1u)) >> (QF_NA2 / 2);
-  n = umax3(cfg->n_rise, n_v, n_a);
+  /* n = max(n_rise, n_v, n_a), and n_a > n iff r > 2^8 n iff sqrt(x) > 2^8 n (2^8 n is an
+   * integer) iff x > (2^8 n)^2: the square root is needed only then. For n >= 2^23,
+   * 2^8 n >= 2^31 > sqrt(x) (x < 2^62): never. */
+  if (n < (1u << 23) && x > (uint64_t)(n << 8) * (uint64_t)(n << 8)) {
+    r = vsv_q_isqrt64(x); /* ticks, Q8 */
+    if ((uint64_t)r * (uint64_t)r < x) r += 1u;
+    n = (r + ((1u << (QF_NA2 / 2)) - 1u)) >> (QF_NA2 / 2);
+  }
   if (n > cfg->n_max) n = cfg->n_max;
   if (n < 1u) n = 1u;
   /* time scalings of this plan (physical gains) */
@@ -210,36 +255,25 @@ int32_t vsv_ref_q_set_demand(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *s
   st->inv_t2 = vsv_q_gain_mul(st->inv_t1, st->inv_t1);
   st->inv_t3 = vsv_q_gain_mul(st->inv_t2, st->inv_t1);
   /* Coefficients c_i [m per tau^i] in Q31, 64-bit. The first ones carry the current
-   * derivatives: c1 = yd' T, c2 = yd'' T^2 / 2, c3 = yd''' T^3 / 6. */
-  c[0] = 0;
+   * derivatives: c1 = yd' T, c2 = yd'' T^2 / 2, c3 = yd''' T^3 / 6 (|c1..3| <= 2^46). */
   c[1] = plan_apply(T1, s.yd_dot, VSV_QF_V_M_S, VSV_QF_Y_M);
   T2.shift = (uint8_t)(T2.shift + 1u); /* T^2 / 2 (T2 is not used after this) */
   c[2] = plan_apply(T2, s.yd_ddot, VSV_QF_A_M_S2, VSV_QF_Y_M);
   c[3] = plan_apply(vsv_q_gain_div_u32(T3, 6u), s.yd_dddot, VSV_QF_J_M_S3, VSV_QF_Y_M);
-  /* End conditions p(1) = demand and zero first, second and third derivatives at tau = 1
-   * (the float generator's inverse of the 4x4 system), formed exactly in 64 bits, scaled by
-   * 6 or 2 so that every coefficient is an integer combination, then rounded once. */
-  d64 = ((int64_t)demand - (int64_t)s.yd) - (c[1] + c[2] + c[3]);
-  e1 = -(c[1] + 2 * c[2] + 3 * c[3]);
-  e2 = -(2 * c[2] + 6 * c[3]);
-  e3 = -(6 * c[3]);
-  c[4] = div_round(210 * d64 - 90 * e1 + 15 * e2 - e3, 6);   /* 35d - 15e1 + 2.5e2 - e3/6 */
-  c[5] = div_round(-168 * d64 + 78 * e1 - 14 * e2 + e3, 2);  /* -84d + 39e1 - 7e2 + e3/2 */
-  c[6] = div_round(140 * d64 - 68 * e1 + 13 * e2 - e3, 2);   /* 70d - 34e1 + 6.5e2 - e3/2 */
-  c[7] = div_round(-120 * d64 + 60 * e1 - 12 * e2 + e3, 6);  /* -20d + 10e1 - 2e2 + e3/6 */
+  c[0] = (int64_t)demand - (int64_t)s.yd; /* dy, in the slot of c0 (st->c0 holds c0) */
+  end_coefs(c);
   /* Per-plan block formats: P_j in Q(31 - b_j), b_j chosen from the plan's own coefficients
    * (a 5 mm step keeps all 31 fraction bits; a full-stroke step loses a few). */
-  b = block_exp(c + 1, 7);
-  st->b0 = (uint8_t)b;
-  for (i = 0; i < 8; i++) st->p0[i] = (i == 0) ? 0 : to_block(c[i], b);
-  b = block_exp_d(c, 1, 7);
-  for (i = 0; i < 7; i++) st->p1[i] = to_block(deriv_coef(c, 1, i), b);
+  st->p0[0] = 0; /* c0 is st->c0 */
+  st->b0 = (uint8_t)store_block(st->p0 + 1, c + 1, 7u);
+  derive(c, 1);
+  b = store_block(st->p1, c + 1, 7u);
   st->inv_t1 = vsv_q_gain_retarget(st->inv_t1, 31 - (int32_t)b, VSV_QF_V_M_S);
-  b = block_exp_d(c, 2, 6);
-  for (i = 0; i < 6; i++) st->p2[i] = to_block(deriv_coef(c, 2, i), b);
+  derive(c, 2);
+  b = store_block(st->p2, c + 2, 6u);
   st->inv_t2 = vsv_q_gain_retarget(st->inv_t2, 31 - (int32_t)b, VSV_QF_A_M_S2);
-  b = block_exp_d(c, 3, 5);
-  for (i = 0; i < 5; i++) st->p3[i] = to_block(deriv_coef(c, 3, i), b);
+  derive(c, 3);
+  b = store_block(st->p3, c + 3, 5u);
   st->inv_t3 = vsv_q_gain_retarget(st->inv_t3, 31 - (int32_t)b, VSV_QF_J_M_S3);
   st->c0 = s.yd;
   st->target = demand;
