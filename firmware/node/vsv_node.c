@@ -366,6 +366,9 @@ int32_t vsv_node_tick(const vsv_node_config_t *cfg, vsv_node_state_t *st,
         drive = st->drive_last;
         state_bits |= VSV_NODE_ST_HOLDING;
         st->counters.ticks_held = u32_sat_inc(st->counters.ticks_held);
+        /* the controller did not run this tick: its motor-speed prefilter restarts from the
+         * next measurement (it cannot fail: st->ctrl is initialised while ACTIVE) */
+        (void)vsv_node_ctl_note_hold(&st->ctrl);
       }
       /* else: a controller fault tick: its safe 0 V, counted as missed. */
     }

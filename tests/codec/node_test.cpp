@@ -6,9 +6,12 @@
 // exports VSV_NODE_FIXED=1); the helpers below are the only binding-specific code.
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <vector>
+
+#include "vsv/config/controller_config.hpp"
 
 extern "C" {
 #include "vsv/vsv_codec.h"
@@ -34,11 +37,18 @@ vsv_node_ctl_config_t to_ctl(const vsv_controller_config_t &f) {
 double volts(vsv_node_volt_t u) { return std::ldexp(double(u), -VSV_QF_VOLT_V); }
 double meters(vsv_node_pos_t y) { return std::ldexp(double(y), -VSV_QF_Y_M); }
 vsv_node_pos_t yd_of(const vsv_node_ctl_out_t &o) { return o.ref.yd; }
+// the motor-speed prefilter's state: not started (init, or restarted after a hold), and w_f
+bool prefilter_restarting(const vsv_node_state_t &s) { return s.ctrl.omega_f == INT32_MIN; }
+int64_t prefilter_omega(const vsv_node_state_t &s) { return s.ctrl.omega_f; }
+int64_t meas_omega(const vsv_node_ctl_meas_t &m) { return m.omega; }
 #else
 vsv_node_ctl_config_t to_ctl(const vsv_controller_config_t &f) { return f; }
 double volts(vsv_node_volt_t u) { return double(u); }
 double meters(vsv_node_pos_t y) { return double(y); }
 vsv_node_pos_t yd_of(const vsv_node_ctl_out_t &o) { return o.yd_m; }
+bool prefilter_restarting(const vsv_node_state_t &s) { return s.ctrl.omega_f_started == 0u; }
+double prefilter_omega(const vsv_node_state_t &s) { return s.ctrl.omega_f_rad_s; }
+double meas_omega(const vsv_node_ctl_meas_t &m) { return m.omega_rad_s; }
 #endif
 
 vsv_controller_config_t controller_config() {
@@ -384,6 +394,45 @@ INSTANTIATE_TEST_SUITE_P(
                                          Loss::Repeated, Loss::StaleTick, Loss::SensorFault,
                                          Loss::BadLength),
                        ::testing::Values(0, 1, 5)));
+
+// A held tick (no sensor set) tells the controller, whose motor-speed prefilter (on in the
+// `quiet` set, L = 0.3) then restarts: the next accepted tick takes w_f = the measured speed
+// instead of predicting one tick across two (docs/control-law.md §12).
+TEST(Node, HeldTickRestartsTheMotorSpeedPrefilter) {
+  const vsv_controller_config_t c =
+      vsv::config::build_controller_config("rc", 1e-3, "identified", "quiet", VSV_PARAMS_DIR);
+  ASSERT_LT(c.omega_filter_gain, 1.0f) << "quiet.yaml: the prefilter is on";
+  Rig r(node_config(5, 1000, 10, c));
+  ASSERT_EQ(r.activate(0.1f).mode, VSV_NODE_MODE_ACTIVE);
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(r.step().ran_law, 1u);
+  ASSERT_FALSE(prefilter_restarting(r.st)) << "the filter runs";
+  const vsv_node_output_t held = r.step(false);
+  ASSERT_TRUE(held.status & VSV_NODE_ST_HOLDING);
+  EXPECT_TRUE(prefilter_restarting(r.st)) << "a held tick restarts the prefilter";
+  // the next set: w_f is the speed the node decoded from EHA_SPEED, exactly
+  const int k = r.k;
+  const vsv_node_output_t next = r.step();
+  ASSERT_EQ(next.ran_law, 1u);
+  ASSERT_EQ(next.status & VSV_STATUS_FAULT_MASK, 0u);
+  vsv_can_frame_t f{};
+  vsv_e2e_tx_t tx{};
+  vsv_codec_speed_t sp{uint16_t(k), 0, meas_w(k)};
+  ASSERT_EQ(vsv_codec_encode_speed(&sp, &tx, &f), VSV_OK);
+  vsv_codec_sensor_raw_t raw{};
+  vsv_e2e_rx_t rx{};
+  int32_t e2e = 0;
+  ASSERT_EQ(vsv_codec_rx_sensor_raw(VSV_CODEC_SENSOR_SPEED, 3, &rx, &f, &e2e, &raw), VSV_OK);
+  vsv_node_ctl_meas_t m{};
+  vsv_node_ctl_meas(&m, 0, 0, raw.raw);
+  EXPECT_EQ(prefilter_omega(r.st), meas_omega(m));
+  // the same tick without the hold is filtered: there w_f is not the measurement
+  Rig ref(node_config(5, 1000, 10, c));
+  ref.activate(0.1f);
+  for (int i = 0; i < 22; ++i) ref.step();
+  ASSERT_EQ(ref.k, r.k);
+  EXPECT_FALSE(prefilter_restarting(ref.st));
+  EXPECT_NE(prefilter_omega(ref.st), meas_omega(m));
+}
 
 TEST(Node, RecoveryBeforeTimeoutResetsTheCountAndAcceptsLostFrames) {
   Rig r(node_config(5, 1000));

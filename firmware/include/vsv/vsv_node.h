@@ -49,7 +49,9 @@
  * Timeout rule (N = sensor_timeout_ticks, M = fadec_timeout_ticks, both from the config):
  *  - Sensors: in ACTIVE, a tick without a complete valid set (missing, late, E2E-rejected,
  *    undecodable, SensorFault, mismatched Tick) holds the last command (same voltage, same
- *    DriveEnable, Tick = previous + 1, VSV_NODE_ST_HOLDING) for up to N consecutive ticks;
+ *    DriveEnable, Tick = previous + 1, VSV_NODE_ST_HOLDING; the controller is told of the
+ *    hold, vsv_controller_note_hold, so its motor-speed prefilter restarts from the next
+ *    measurement) for up to N consecutive ticks;
  *    the (N+1)-th consecutive such tick sends 0 V and enters FAILSAFE (SENSOR_TIMEOUT).
  *    N = 0: the first missed tick fails safe. A tick with a complete set resets the count.
  *  - FADEC: in ACTIVE, the law keeps tracking the last demand while the FADEC is silent; the
