@@ -6,8 +6,10 @@
 // knots every 1/(2 bw) s, each knot value a counter-based hash (splitmix64) of (seed, channel,
 // knot index). B-splines are convex combinations of their knots, so |n| <= 1 and, with
 // |bias| + a_lf + a_hf + a_n <= 1 (checked when loading), |s| <= bound by construction.
-// n is C2 (smooth for the integrator), costs O(1) per evaluation, and the same seed gives
-// bit-identical values on every platform with IEEE doubles (no library distributions).
+// n is C2 (smooth for the integrator) and costs O(1) per evaluation. The same seed gives the
+// same knots everywhere (integer hashing, no library distributions); the values are
+// bit-identical wherever std::sin is (same libm: checked by the determinism tests), and may
+// differ in the last bits across C libraries, which C++ does not pin down.
 // Thread safety: const methods are safe from any thread; a KnotCache belongs to one caller.
 // Cost: the random part's knot values (two splitmix64 hashes each) only change every
 // 1/(2 bw) s; a caller evaluating many nearby times (the simulator's RHS) passes a KnotCache
