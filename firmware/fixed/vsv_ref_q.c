@@ -11,6 +11,12 @@
 #define QF_NV 7  /* ticks, speed limit */
 #define QF_NA2 16 /* ticks^2, acceleration limit (64-bit); sqrt gives 8 fraction bits */
 
+#if defined(__GNUC__)
+#define REF_Q_NOINLINE __attribute__((noinline))
+#else
+#define REF_Q_NOINLINE
+#endif
+
 static int gain_ok(vsv_q_gain_t g) { return (g.k >= 0 && g.shift <= 62u) ? 1 : 0; }
 
 int32_t vsv_ref_q_init(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st, int32_t y0) {
@@ -47,6 +53,19 @@ int32_t vsv_ref_q_init(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st, int
   return VSV_OK;
 }
 
+/* ref_q_eval on a plan's first tick (k = 0, so tau = 0; on the node, the tick of its
+ * set_demand): every Horner step there is p_i + round(p 0 / 2^s) = p_i + 0 = p_i exactly, so the
+ * sample is the constant terms: the same result without the 26 multiplies. Out of line and
+ * tested on k, not tau: either way GCC keeps tau in a register in ref_q_eval and spills two
+ * words per Horner step of every other tick. */
+static REF_Q_NOINLINE void ref_q_eval_first(const vsv_ref_q_state_t *st,
+                                            vsv_ref_q_sample_t *out) {
+  out->yd = st->c0;
+  out->yd_dot = vsv_q_gain_apply(st->inv_t1, st->p1[0]);
+  out->yd_ddot = vsv_q_gain_apply(st->inv_t2, st->p2[0]);
+  out->yd_dddot = vsv_q_gain_apply(st->inv_t3, st->p3[0]);
+}
+
 static void ref_q_eval(const vsv_ref_q_state_t *st, vsv_ref_q_sample_t *out) {
   int32_t tau, p;
   int32_t i;
@@ -55,6 +74,10 @@ static void ref_q_eval(const vsv_ref_q_state_t *st, vsv_ref_q_sample_t *out) {
     out->yd_dot = 0;
     out->yd_ddot = 0;
     out->yd_dddot = 0;
+    return;
+  }
+  if (st->k == 0u) {
+    ref_q_eval_first(st, out);
     return;
   }
   tau = st->tau;
@@ -77,17 +100,6 @@ int32_t vsv_ref_q_peek(const vsv_ref_q_config_t *cfg, const vsv_ref_q_state_t *s
                        vsv_ref_q_sample_t *out) {
   if (cfg == NULL || st == NULL || out == NULL) return VSV_E_NULL;
   if (st->magic != VSV_REF_Q_MAGIC) return VSV_E_STATE;
-  if (st->tau == 0 && st->k < st->n) {
-    /* a plan's first tick (on the node: the tick of its set_demand): at tau = 0 every Horner
-     * step of ref_q_eval is p_i + round(p 0 / 2^s) = p_i + 0 = p_i exactly, so the sample is
-     * the constant terms; the same result without the 26 multiplies. (Here, not in
-     * ref_q_eval: a branch there costs the ordinary tick two spills per Horner step.) */
-    out->yd = st->c0;
-    out->yd_dot = vsv_q_gain_apply(st->inv_t1, st->p1[0]);
-    out->yd_ddot = vsv_q_gain_apply(st->inv_t2, st->p2[0]);
-    out->yd_dddot = vsv_q_gain_apply(st->inv_t3, st->p3[0]);
-    return VSV_OK;
-  }
   ref_q_eval(st, out);
   return VSV_OK;
 }
@@ -191,11 +203,6 @@ static void derive(int64_t *c, int32_t j) {
   for (i = j + 1; i < 8; i++) c[i] = mul_k(c[i], (uint32_t)(i - j + 1));
 }
 
-#if defined(__GNUC__)
-#define REF_Q_NOINLINE __attribute__((noinline))
-#else
-#define REF_Q_NOINLINE
-#endif
 /* Coefficients c4..c7 from the end conditions p(1) = demand and zero first, second and third
  * derivatives at tau = 1. The float generator's inverse of the 4x4 system,
  *   c4 = 35d - 15e1 + 2.5e2 - e3/6,  c5 = -84d + 39e1 - 7e2 + e3/2,
