@@ -34,57 +34,76 @@ int32_t q_of(float v, int frac) {
   return r;
 }
 
-// Per tick, Q and float see the same voltage (a Q14.17 value), force (Q19.12) and speed
-// (Q12.19) — all exactly representable in both — and the filtered speeds are compared
-// against a propagated error bound: e_k <= (1 - L)(1 + b) e_{k-1} + d_k, d_k = the Q roundings
-// (4 x 0.5 LSB), the 16-bit gain mantissas (relative 2^-16 of each term) and float's own
-// rounding (its ~10 operations: 16 half-ulps of the sum of the magnitudes).
+// The float block (vsv_controller_omega_prefilter) and the Q controller side by side, fed the
+// same drawn measurements per tick: voltage (a Q14.17 value), force (Q19.12) and speed
+// (Q12.19), all exactly representable in both; the true speed is 300 sin(1e-3 k) rad/s (both
+// signs). The filtered speeds are compared against a propagated error bound:
+// e_k <= (1 - L)(1 + b) e_{k-1} + d_k, d_k = the Q roundings (4 x 0.5 LSB), the 16-bit gain
+// mantissas (relative 2^-16 of each term) and float's own rounding (its ~10 operations: 16
+// half-ulps of the sum of the magnitudes).
+struct FilterPair {
+  struct Tick {
+    int32_t wq;   // the measured speed, Q12.19
+    float w, wf;  // the measured and the float-filtered speed
+    double wfq;   // the Q-filtered speed
+    double d;     // this tick's bound increment d_k
+  };
+  float L;
+  vsv_controller_config_t f;
+  vsv_controller_q_config_t q{};
+  vsv_controller_state_t fs{};
+  vsv_controller_q_state_t qs{};
+  double b = 0.0, au = 0.0, ax = 0.0;
+  const double lsb = std::ldexp(1.0, -VSV_QF_OMEGA_RAD_S), g16 = std::ldexp(1.0, -16);
+  std::mt19937 g;
+  std::normal_distribution<float> n{0.0f, 1.0f};
+  std::uniform_real_distribution<float> uu{-30.0f, 30.0f};
+
+  FilterPair(float gain, unsigned seed) : L(gain), f(float_cfg("hti", gain)), g(seed) {
+    EXPECT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
+    EXPECT_EQ(vsv_controller_init(&f, &fs, 0.15f), VSV_OK);
+    EXPECT_EQ(vsv_controller_q_init(&q, &qs, q_of(0.15f, VSV_QF_Y_M)), VSV_OK);
+    const vsv_rc_config_t& m = f.rc;
+    b = f.tick_s * m.Bm_nms_rad / m.Ja_kgm2;
+    au = f.tick_s * m.km_nm_v / m.Ja_kgm2;
+    ax = f.tick_s * m.pump_torque_coupling * m.kq_m3_rad / (0.5 * (m.S1_m2 + m.S2_m2)) / m.Ja_kgm2;
+  }
+  double decay() const { return (1.0 - L) * (1.0 + b); }
+  // One accepted tick at time k through both (the Q controller's step must accept it).
+  Tick step(int k) {
+    const double w_true = 300.0 * std::sin(1e-3 * k);
+    const int32_t wq = q_of(static_cast<float>(w_true) + 0.03f * n(g), VSV_QF_OMEGA_RAD_S);
+    const int32_t xq = q_of(1400.0f + 300.0f * n(g), VSV_QF_FORCE_N);
+    const int32_t uq = q_of(uu(g), VSV_QF_VOLT_V);
+    const float w = static_cast<float>(qf(wq, VSV_QF_OMEGA_RAD_S));
+    const float x2 = static_cast<float>(qf(xq, VSV_QF_FORCE_N));
+    const float u = static_cast<float>(qf(uq, VSV_QF_VOLT_V));
+    // the voltage applied over the last tick (the controller would write its own)
+    fs.u_prev_v = (k == 0) ? 0.0f : u;
+    qs.u_prev = (k == 0) ? 0 : uq;
+    const double wf_prev = fs.omega_f_rad_s;
+    const float wf = vsv_controller_omega_prefilter(&f, &fs, w, x2);
+    vsv_meas_q_t mq{q_of(0.15f, VSV_QF_Y_M), xq, wq};
+    vsv_controller_q_out_t o{};
+    EXPECT_EQ(vsv_controller_q_step(&q, &qs, &mq, &o), VSV_OK);
+    EXPECT_EQ(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
+    const double mag = std::fabs(wf_prev) + std::fabs(w) + std::fabs(au * u) + std::fabs(ax * x2);
+    const double d = 4.0 * 0.5 * lsb +
+                     g16 * (std::fabs(b * wf_prev) + std::fabs(au * u) + std::fabs(ax * x2) +
+                            L * std::fabs(w - wf)) +
+                     16.0 * std::ldexp(mag, -24);
+    return Tick{wq, w, wf, qf(qs.omega_f, VSV_QF_OMEGA_RAD_S), d};
+  }
+};
+
 TEST(OmegaFilterQ, FollowsTheFloatBlockWithinItsRoundingBound) {
   for (float L : {0.3f, 0.1f, 0.7f}) {
-    const vsv_controller_config_t f = float_cfg("hti", L);
-    vsv_controller_q_config_t q{};
-    ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
-    vsv_controller_state_t fs{};
-    ASSERT_EQ(vsv_controller_init(&f, &fs, 0.15f), VSV_OK);
-    vsv_controller_q_state_t qs{};
-    ASSERT_EQ(vsv_controller_q_init(&q, &qs, q_of(0.15f, VSV_QF_Y_M)), VSV_OK);
-    const vsv_rc_config_t& m = f.rc;
-    const double b = f.tick_s * m.Bm_nms_rad / m.Ja_kgm2;
-    const double au = f.tick_s * m.km_nm_v / m.Ja_kgm2;
-    const double ax = f.tick_s * m.pump_torque_coupling * m.kq_m3_rad /
-                      (0.5 * (m.S1_m2 + m.S2_m2)) / m.Ja_kgm2;
-    const double lsb = std::ldexp(1.0, -VSV_QF_OMEGA_RAD_S), g16 = std::ldexp(1.0, -16);
-    std::mt19937 g(99u);
-    std::normal_distribution<float> n(0.0f, 1.0f);
-    std::uniform_real_distribution<float> uu(-30.0f, 30.0f);
-    double w_true = 0.0, bound = 0.0, worst = 0.0, worst_ratio = 0.0;
+    FilterPair p(L, 99u);
+    double bound = 0.0, worst = 0.0, worst_ratio = 0.0;
     for (int k = 0; k < 20000; ++k) {
-      w_true = 300.0 * std::sin(1e-3 * k);  // up to 300 rad/s, both signs
-      const int32_t wq = q_of(static_cast<float>(w_true) + 0.03f * n(g), VSV_QF_OMEGA_RAD_S);
-      const int32_t xq = q_of(1400.0f + 300.0f * n(g), VSV_QF_FORCE_N);
-      const int32_t uq = q_of(uu(g), VSV_QF_VOLT_V);
-      const float w = static_cast<float>(qf(wq, VSV_QF_OMEGA_RAD_S));
-      const float x2 = static_cast<float>(qf(xq, VSV_QF_FORCE_N));
-      const float u = static_cast<float>(qf(uq, VSV_QF_VOLT_V));
-      // the voltage applied over the last tick (the controller would write its own)
-      fs.u_prev_v = (k == 0) ? 0.0f : u;
-      qs.u_prev = (k == 0) ? 0 : uq;
-      const double wf_prev = fs.omega_f_rad_s;
-      const float wf = vsv_controller_omega_prefilter(&f, &fs, w, x2);
-      vsv_meas_q_t mq{q_of(0.15f, VSV_QF_Y_M), xq, wq};
-      vsv_controller_q_out_t o{};
-      ASSERT_EQ(vsv_controller_q_step(&q, &qs, &mq, &o), VSV_OK);
-      ASSERT_EQ(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
-      const double wfq = qf(qs.omega_f, VSV_QF_OMEGA_RAD_S);
-      if (k > 0) {
-        const double mag = std::fabs(wf_prev) + std::fabs(w) + std::fabs(au * u) + std::fabs(ax * x2);
-        const double d = 4.0 * 0.5 * lsb +
-                         g16 * (std::fabs(b * wf_prev) + std::fabs(au * u) + std::fabs(ax * x2) +
-                                L * std::fabs(w - wf)) +
-                         16.0 * std::ldexp(mag, -24);
-        bound = (1.0 - L) * (1.0 + b) * bound + d;
-      }
-      const double e = std::fabs(wfq - wf);
+      const FilterPair::Tick t = p.step(k);
+      if (k > 0) bound = p.decay() * bound + t.d;
+      const double e = std::fabs(t.wfq - t.wf);
       worst = std::fmax(worst, e);
       worst_ratio = std::fmax(worst_ratio, e / (bound + 1e-30));
       ASSERT_LE(e, bound + 1e-12) << "L " << L << " tick " << k;
@@ -154,23 +173,7 @@ TEST(OmegaFilterQ, FaultTickHoldsTheFilter) {
 // after a hold restarts both from the measurement, exactly (the same Q12.19 value in both),
 // and afterwards they stay within the same propagated rounding bound, restarted from 0.
 TEST(OmegaFilterQ, NoteHoldRestartsLikeTheFloatBlockAndStaysWithinTheBound) {
-  const float L = 0.3f;
-  const vsv_controller_config_t f = float_cfg("hti", L);
-  vsv_controller_q_config_t q{};
-  ASSERT_EQ(vsv_controller_q_config_from_float(&f, &q), VSV_OK);
-  vsv_controller_state_t fs{};
-  ASSERT_EQ(vsv_controller_init(&f, &fs, 0.15f), VSV_OK);
-  vsv_controller_q_state_t qs{};
-  ASSERT_EQ(vsv_controller_q_init(&q, &qs, q_of(0.15f, VSV_QF_Y_M)), VSV_OK);
-  const vsv_rc_config_t& m = f.rc;
-  const double b = f.tick_s * m.Bm_nms_rad / m.Ja_kgm2;
-  const double au = f.tick_s * m.km_nm_v / m.Ja_kgm2;
-  const double ax = f.tick_s * m.pump_torque_coupling * m.kq_m3_rad /
-                    (0.5 * (m.S1_m2 + m.S2_m2)) / m.Ja_kgm2;
-  const double lsb = std::ldexp(1.0, -VSV_QF_OMEGA_RAD_S), g16 = std::ldexp(1.0, -16);
-  std::mt19937 g(77u);
-  std::normal_distribution<float> n(0.0f, 1.0f);
-  std::uniform_real_distribution<float> uu(-30.0f, 30.0f);
+  FilterPair p(0.3f, 77u);
   double bound = 0.0, worst = 0.0;
   bool restart = true;  // the first tick after init, and after every hold
   int holds = 0;
@@ -179,46 +182,26 @@ TEST(OmegaFilterQ, NoteHoldRestartsLikeTheFloatBlockAndStaysWithinTheBound) {
     if (i % 400 == 399) {  // a hold of 1..10 ticks before this one
       const int k_hold = 1 + (i / 400) % 10;
       for (int j = 0; j < k_hold; ++j) {
-        ASSERT_EQ(vsv_controller_note_hold(&fs), VSV_OK);
-        ASSERT_EQ(vsv_controller_q_note_hold(&qs), VSV_OK);
+        ASSERT_EQ(vsv_controller_note_hold(&p.fs), VSV_OK);
+        ASSERT_EQ(vsv_controller_q_note_hold(&p.qs), VSV_OK);
       }
-      EXPECT_EQ(qs.omega_f, INT32_MIN);
-      EXPECT_EQ(fs.omega_f_started, 0u);
+      EXPECT_EQ(p.qs.omega_f, INT32_MIN);
+      EXPECT_EQ(p.fs.omega_f_started, 0u);
       k += k_hold;
       restart = true;
       ++holds;
     }
-    const double w_true = 300.0 * std::sin(1e-3 * k);
-    const int32_t wq = q_of(static_cast<float>(w_true) + 0.03f * n(g), VSV_QF_OMEGA_RAD_S);
-    const int32_t xq = q_of(1400.0f + 300.0f * n(g), VSV_QF_FORCE_N);
-    const int32_t uq = q_of(uu(g), VSV_QF_VOLT_V);
-    const float w = static_cast<float>(qf(wq, VSV_QF_OMEGA_RAD_S));
-    const float x2 = static_cast<float>(qf(xq, VSV_QF_FORCE_N));
-    const float u = static_cast<float>(qf(uq, VSV_QF_VOLT_V));
-    fs.u_prev_v = (k == 0) ? 0.0f : u;
-    qs.u_prev = (k == 0) ? 0 : uq;
-    const double wf_prev = fs.omega_f_rad_s;
-    const float wf = vsv_controller_omega_prefilter(&f, &fs, w, x2);
-    vsv_meas_q_t mq{q_of(0.15f, VSV_QF_Y_M), xq, wq};
-    vsv_controller_q_out_t o{};
-    ASSERT_EQ(vsv_controller_q_step(&q, &qs, &mq, &o), VSV_OK);
-    ASSERT_EQ(o.status & VSV_STATUS_FAULT_MEAS_RANGE, 0u);
-    const double wfq = qf(qs.omega_f, VSV_QF_OMEGA_RAD_S);
+    const FilterPair::Tick t = p.step(k);
     if (restart) {
       // both re-seeded from the measurement: exactly the same value, no error to carry
-      ASSERT_EQ(qs.omega_f, wq) << "tick " << k;
-      ASSERT_EQ(wf, w) << "tick " << k;
+      ASSERT_EQ(p.qs.omega_f, t.wq) << "tick " << k;
+      ASSERT_EQ(t.wf, t.w) << "tick " << k;
       bound = 0.0;
       restart = false;
     } else {
-      const double mag = std::fabs(wf_prev) + std::fabs(w) + std::fabs(au * u) + std::fabs(ax * x2);
-      const double d = 4.0 * 0.5 * lsb +
-                       g16 * (std::fabs(b * wf_prev) + std::fabs(au * u) + std::fabs(ax * x2) +
-                              L * std::fabs(w - wf)) +
-                       16.0 * std::ldexp(mag, -24);
-      bound = (1.0 - L) * (1.0 + b) * bound + d;
+      bound = p.decay() * bound + t.d;
     }
-    const double e = std::fabs(wfq - wf);
+    const double e = std::fabs(t.wfq - t.wf);
     worst = std::fmax(worst, e);
     ASSERT_LE(e, bound + 1e-12) << "tick " << k;
   }
