@@ -22,7 +22,8 @@ if(NOT VSV_ARM_GCC_FOR_TESTS)
   foreach(t cross_budgets cross_startup cross_replay_cortex-m4f cross_replay_cortex-m0plus
           cross_replay_negative_control cross_replay_q_cortex-m0plus
           cross_replay_q_negative_control cross_q_primitives_cortex-m0plus
-          cross_q_primitives_negative_control)
+          cross_q_primitives_negative_control cross_count_instructions_smoke
+          cross_count_instructions_fixed_smoke)
     add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} -E echo
              "SKIPPED: arm-none-eabi-gcc not found; install gcc-arm-none-eabi and libnewlib-arm-none-eabi (tools/bootstrap.sh)")
     set_tests_properties(${t} PROPERTIES LABELS cross SKIP_REGULAR_EXPRESSION "SKIPPED:")
