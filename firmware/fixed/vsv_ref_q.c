@@ -13,8 +13,13 @@
 
 #if defined(__GNUC__)
 #define REF_Q_NOINLINE __attribute__((noinline))
+#define REF_Q_INLINE __attribute__((always_inline))
+/* an empty asm that "modifies" x: the compiler must treat x as an opaque value (no code) */
+#define REF_Q_OPAQUE(x) __asm__("" : "+r"(x))
 #else
 #define REF_Q_NOINLINE
+#define REF_Q_INLINE
+#define REF_Q_OPAQUE(x) ((void)0)
 #endif
 
 static int gain_ok(vsv_q_gain_t g) { return (g.k >= 0 && g.shift <= 62u) ? 1 : 0; }
@@ -66,9 +71,62 @@ static REF_Q_NOINLINE void ref_q_eval_first(const vsv_ref_q_state_t *st,
   out->yd_dddot = vsv_q_gain_apply(st->inv_t3, st->p3[0]);
 }
 
+/* vsv_q31_mul(p, tau) = round(p tau / 2^31) half up, saturated, for a multiplier
+ * 0 <= tau < 2^31 given as its halves th = tau >> 16 (< 2^15) and tl = tau mod 2^16, split once
+ * per evaluation: the Horner steps' product in four MULS, without vsv_q_mul_w32's magnitudes,
+ * sign fix-up, generic shift and saturation (on the M0+ ~26 instructions inlined instead of
+ * ~70 with the call). Exact, the same bits as vsv_q31_mul, because:
+ *  - p = ph 2^16 + pl with ph = p >> 16 in [-2^15, 2^15) (arithmetic shift) and pl = p mod 2^16,
+ *    so p tau = hi 2^32 + (m1 + pl th) 2^16 + pl tl with hi = ph th, m1 = ph tl:
+ *    |hi| <= 2^15 (2^15 - 1) < 2^30 and |m1| <= 2^15 (2^16 - 1) < 2^31 fit an int32.
+ *  - floor(p tau / 2^16) = hi 2^16 + m1 + u, u = pl th + floor(pl tl / 2^16)
+ *    <= (2^16 - 1)(2^15 - 1) + (2^16 - 2) < 2^31 (unsigned, no wrap).
+ *  - floor(p tau / 2^30) = 4 hi + v, v = floor((m1 + u) / 2^14) (nested floors)
+ *    = (m1 >> 14) + floor(((m1 mod 2^14) + u) / 2^14): the sum m1 + u may not fit 32 bits, but
+ *    (m1 mod 2^14) + u < 2^14 + 2^31 does (unsigned), and |v| <= 2^18.
+ *  - round half up: floor((p tau + 2^30) / 2^31) = floor((floor(p tau / 2^30) + 1) / 2)
+ *    = 2 hi + ((v + 1) >> 1) (4 hi is even; nested floors again).
+ *  - No saturation: |p| <= 2^31 and tau <= 2^31 - 1 give |p tau / 2^31| <= 2^31 - 1, so the
+ *    rounded result lies in [-(2^31 - 1), 2^31 - 1] (vsv_q31_mul's only saturating case,
+ *    (-1) (-1), would need tau = -2^31). The two terms are therefore summed modulo 2^32 and
+ *    the sum is the result itself.
+ * For a tau outside [0, 2^31) (a state not made by this module) the value is wrong but
+ * defined: every signed product above still fits an int32, the rest is unsigned.
+ * REF_Q_OPAQUE(u) only stops GCC re-associating u + (m1 mod 2^14) into a three-term sum that
+ * needs one more register than the M0+ has low ones in horner's loop (a spill and a reload per
+ * step, 2-3 instructions); it generates no code and changes no value. */
+static inline REF_Q_INLINE int32_t mul_tau(int32_t p, uint32_t th, uint32_t tl) {
+  const int32_t ph = p >> 16;
+  const uint32_t pl = (uint32_t)p & 0xFFFFu;
+  uint32_t u = pl * th + ((pl * tl) >> 16);
+  const int32_t m1 = ph * (int32_t)tl;
+  const int32_t hi = ph * (int32_t)th;
+  int32_t v;
+  REF_Q_OPAQUE(u);
+  v = (m1 >> 14) + (int32_t)((((uint32_t)m1 & 0x3FFFu) + u) >> 14);
+  return (int32_t)(2u * (uint32_t)hi + (uint32_t)((v + 1) >> 1));
+}
+
+/* Horner evaluation of c[0] + c[1] tau + ... + c[n-1] tau^(n-1) (n >= 1) in the block format
+ * of c, as before: p = c_i + p tau, the product rounded (mul_tau = vsv_q31_mul), the sum
+ * saturating (vsv_q_add, kept: not proved unable to saturate). Out of line: one copy of the
+ * loop for the four arrays, in a frame of its own, where the loop's live words (c, q, th, tl,
+ * p and the temporaries) fit the M0+'s eight low registers. */
+static REF_Q_NOINLINE int32_t horner(const int32_t *c, uint32_t n, uint32_t tau) {
+  const uint32_t th = tau >> 16, tl = tau & 0xFFFFu;
+  const int32_t *q = c + (n - 1u);
+  int32_t p = *q;
+  while (q != c) { /* n - 1 steps */
+    const int32_t m = mul_tau(p, th, tl);
+    q--;
+    p = vsv_q_add(*q, m);
+  }
+  return p;
+}
+
 static void ref_q_eval(const vsv_ref_q_state_t *st, vsv_ref_q_sample_t *out) {
-  int32_t tau, p;
-  int32_t i;
+  uint32_t tau;
+  int32_t p;
   if (st->n == 0u || st->k >= st->n) {
     out->yd = st->target;
     out->yd_dot = 0;
@@ -80,20 +138,13 @@ static void ref_q_eval(const vsv_ref_q_state_t *st, vsv_ref_q_sample_t *out) {
     ref_q_eval_first(st, out);
     return;
   }
-  tau = st->tau;
-  p = st->p0[7];
-  for (i = 6; i >= 1; i--) p = vsv_q_add(st->p0[i], vsv_q31_mul(p, tau));
-  /* Q(31 - b0) * Q31 >> (31 - b0) = Q31 */
-  out->yd = vsv_q_add(st->c0, vsv_q_mul(p, tau, 31u - (uint32_t)st->b0));
-  p = st->p1[6];
-  for (i = 5; i >= 0; i--) p = vsv_q_add(st->p1[i], vsv_q31_mul(p, tau));
-  out->yd_dot = vsv_q_gain_apply(st->inv_t1, p);
-  p = st->p2[5];
-  for (i = 4; i >= 0; i--) p = vsv_q_add(st->p2[i], vsv_q31_mul(p, tau));
-  out->yd_ddot = vsv_q_gain_apply(st->inv_t2, p);
-  p = st->p3[4];
-  for (i = 3; i >= 0; i--) p = vsv_q_add(st->p3[i], vsv_q31_mul(p, tau));
-  out->yd_dddot = vsv_q_gain_apply(st->inv_t3, p);
+  tau = (uint32_t)st->tau; /* floor(k 2^31 / n) in [0, 2^31) while 0 < k < n (vsv_ref_q_step) */
+  p = horner(st->p0 + 1, 7u, tau);
+  /* Q(31 - b0) * Q31 >> (31 - b0) = Q31 (a shift below 31: this one can saturate) */
+  out->yd = vsv_q_add(st->c0, vsv_q_mul(p, st->tau, 31u - (uint32_t)st->b0));
+  out->yd_dot = vsv_q_gain_apply(st->inv_t1, horner(st->p1, 7u, tau));
+  out->yd_ddot = vsv_q_gain_apply(st->inv_t2, horner(st->p2, 6u, tau));
+  out->yd_dddot = vsv_q_gain_apply(st->inv_t3, horner(st->p3, 5u, tau));
 }
 
 int32_t vsv_ref_q_peek(const vsv_ref_q_config_t *cfg, const vsv_ref_q_state_t *st,
