@@ -60,7 +60,7 @@ int32_t vsv_ref_q_init(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *st, int
 
 /* ref_q_eval on a plan's first tick (k = 0, so tau = 0; on the node, the tick of its
  * set_demand): every Horner step there is p_i + round(p 0 / 2^s) = p_i + 0 = p_i exactly, so the
- * sample is the constant terms: the same result without the 26 multiplies. Out of line and
+ * sample is the constant terms: the same result without the 22 multiplies. Out of line and
  * tested on k, not tau: either way GCC keeps tau in a register in ref_q_eval and spills two
  * words per Horner step of every other tick. */
 static REF_Q_NOINLINE void ref_q_eval_first(const vsv_ref_q_state_t *st,

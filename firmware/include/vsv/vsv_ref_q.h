@@ -19,8 +19,9 @@
  *  - the time scalings T, T^2/2, T^3/6, 1/T, 1/T^2, 1/T^3 are run-time gains (vsv_q_gain_t,
  *    normalised mantissa, relative error <= 2^-30) computed once per plan;
  *  - Horner evaluation with rounding Q31 multiplies (<= 0.5 LSB per step), 4 polynomials,
- *    26 multiplies + 3 gain applications per tick (on a plan's first tick, tau = 0, the
- *    3 gain applications only); the plan costs, once per demand, an isqrt only when the
+ *    22 multiplies (the 21 Horner steps by a tau-specialised product, exactly vsv_q31_mul's
+ *    result; the position's last one by vsv_q_mul) + 3 gain applications per tick (on a
+ *    plan's first tick, tau = 0, the 3 gain applications only); the plan costs, once per demand, an isqrt only when the
  *    acceleration limit binds, two 64-by-32 divisions (1/T, T^3/6), one 32-bit division
  *    (2^31/n) and its constant multiplies in 32-bit words (docs/fixed-point.md).
  * Precision against the float generator: tests/fixed (max |yd_q - yd_f| etc. printed).
