@@ -430,14 +430,14 @@ vsv_q_gain_t vsv_q_gain_retarget(vsv_q_gain_t g, int32_t f_in, int32_t f_out);
  */
 uint64_t vsv_q_udiv64_u32(uint64_t n, uint32_t d, uint32_t *rem);
 
-/** floor(sqrt(x)) of a 64-bit unsigned integer: bit-by-bit, at most 32 iterations (bounded;
- *  ceil(bitlen(x) / 2) of them: the leading ones, which change nothing, are skipped), exact.
- *  Used once per reference plan, never per tick. */
-
 /** Number of significant bits of x: 0 for x == 0, else floor(log2(x)) + 1 (1..64). Exact,
  *  branchy binary search in 32-bit words (no loop, no libgcc call on Cortex-M0+). Used by the
  *  gain normalisation and the reference plan's block exponents (once per plan). */
 uint32_t vsv_q_bitlen_u64(uint64_t x);
+
+/** floor(sqrt(x)) of a 64-bit unsigned integer: bit-by-bit, at most 32 iterations (bounded;
+ *  ceil(bitlen(x) / 2) of them: the leading ones, which change nothing, are skipped), exact.
+ *  Used once per reference plan, never per tick. */
 uint32_t vsv_q_isqrt64(uint64_t x);
 
 /**
