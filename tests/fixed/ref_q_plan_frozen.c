@@ -1,11 +1,13 @@
 /* FROZEN REFERENCE for tests/fixed/test_ref_q_plan_identity.cpp: a verbatim copy of the fixed-point
  * reference plan as it was at commit 75b80ae (firmware/fixed/vsv_ref_q.c: ref_q_eval,
  * vsv_ref_q_step, vsv_ref_q_set_demand and their static helpers; firmware/fixed/vsv_q.c:
- * bitlen_u64, vsv_q_gain_norm/_mul/_div_u32/_retarget, vsv_q_udiv64_u32, vsv_q_isqrt64), every
- * name prefixed frz_ so that it links next to the library. The library's vsv_q_mul (the
- * 32-bit-word vsv_q_mul_w32) is replaced by its definition, the exact 64-bit formula
- * round(a b / 2^s) saturated (vsv_q.h), so that this copy depends on nothing that may be
- * optimised later except the header's inline saturating add/sub/abs/sat64/shr.
+ * bitlen_u64, vsv_q_gain_norm/_mul/_div_u32/_retarget, vsv_q_isqrt64), every name prefixed
+ * frz_ so that it links next to the library. vsv_q_udiv64_u32, a leaf the plan work did not
+ * touch and tested against native division (QPrimitives.Udiv64MatchesNativeDivision), is the
+ * library's. The library's vsv_q_mul (the 32-bit-word vsv_q_mul_w32) is replaced by its
+ * definition, the exact 64-bit formula round(a b / 2^s) saturated (vsv_q.h), so that this copy
+ * depends on nothing that may be optimised later except vsv_q_udiv64_u32 and the header's
+ * inline saturating add/sub/abs/sat64/shr.
  *
  * DO NOT EDIT to follow a change of vsv_ref_q.c: the test's point is that the optimised plan
  * set-up stores exactly the state this code stores, for every input. */
@@ -91,52 +93,13 @@ static vsv_q_gain_t frz_gain_mul(vsv_q_gain_t g1, vsv_q_gain_t g2) {
   return frz_gain_norm((int64_t)g1.k * (int64_t)g2.k, (int32_t)g1.shift + (int32_t)g2.shift);
 }
 
-static uint64_t frz_udiv64_u32(uint64_t n, uint32_t d, uint32_t *rem) {
-  /* in 32-bit words (small stack frame, no 64-bit shifts): n = nh 2^32 + nl, q = qh 2^32 + ql */
-  const uint32_t nh = (uint32_t)(n >> 32), nl = (uint32_t)n;
-  uint32_t qh = 0u, ql = 0u, r = 0u;
-  if (d == 0u) {
-    if (rem != NULL) *rem = 0u;
-    return 0u;
-  }
-  if (d < 0x10000u) { /* long division in 16-bit digits: r < d < 2^16, (r << 16) | digit < 2^32 */
-    uint32_t cur = nh >> 16;
-    qh = (cur / d) << 16;
-    r = cur % d;
-    cur = (r << 16) | (nh & 0xFFFFu);
-    qh |= cur / d;
-    r = cur % d;
-    cur = (r << 16) | (nl >> 16);
-    ql = (cur / d) << 16;
-    r = cur % d;
-    cur = (r << 16) | (nl & 0xFFFFu);
-    ql |= cur / d;
-    r = cur % d;
-  } else { /* restoring shift-subtract, 64 steps; r < d before each step, carry = bit 32 */
-    int32_t i;
-    for (i = 63; i >= 0; i--) {
-      const uint32_t bit = (i >= 32) ? ((nh >> (i - 32)) & 1u) : ((nl >> i) & 1u);
-      const uint32_t carry = r >> 31; /* r << 1 overflows 32 bits: then (2r + bit) >= 2^32 > d */
-      r = (r << 1) | bit;
-      qh = (qh << 1) | (ql >> 31);
-      ql <<= 1;
-      if (carry != 0u || r >= d) {
-        r -= d; /* modulo 2^32: the true 2r + bit - d < d fits */
-        ql |= 1u;
-      }
-    }
-  }
-  if (rem != NULL) *rem = r;
-  return ((uint64_t)qh << 32) | ql;
-}
-
 static vsv_q_gain_t frz_gain_div_u32(vsv_q_gain_t g, uint32_t d) {
   uint64_t mag;
   int64_t num;
   if (d == 0u) return g;
   /* round(|k| 2^31 / d), half away from zero: |k| <= 2^31 so the dividend is < 2^62 + 2^31 */
   mag = (uint64_t)((g.k < 0) ? -(int64_t)g.k : (int64_t)g.k) << 31;
-  mag = frz_udiv64_u32(mag + (uint64_t)(d >> 1), d, NULL);
+  mag = vsv_q_udiv64_u32(mag + (uint64_t)(d >> 1), d, NULL);
   num = (g.k < 0) ? -(int64_t)mag : (int64_t)mag;
   return frz_gain_norm(num, (int32_t)g.shift + 31);
 }
@@ -222,10 +185,10 @@ int32_t vsv_ref_q_frozen_step(const vsv_ref_q_config_t *cfg, vsv_ref_q_state_t *
 }
 
 /* round(x / d) for d in {2, 6}, ties away from zero; |x| < 2^45 here, no overflow. The
- * magnitude is divided in 32-bit operations (frz_udiv64_u32): no 64-bit libgcc division. */
+ * magnitude is divided in 32-bit operations (vsv_q_udiv64_u32): no 64-bit libgcc division. */
 static int64_t frz_div_round(int64_t x, uint32_t d) {
   const uint64_t m = (x < 0) ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
-  const uint64_t q = (d == 2u) ? (m + 1u) >> 1 : frz_udiv64_u32(m + (uint64_t)(d >> 1), d, NULL);
+  const uint64_t q = (d == 2u) ? (m + 1u) >> 1 : vsv_q_udiv64_u32(m + (uint64_t)(d >> 1), d, NULL);
   return (x < 0) ? -(int64_t)q : (int64_t)q;
 }
 
